@@ -1,0 +1,85 @@
+#pragma once
+// A NeuMIP material in memory: the format of NEUMIP.md §6. Loading validates everything and
+// throws MaterialError with a message naming the file and the field.
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace neumip {
+
+struct MaterialError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// One level of a latent texture. Rows are v-up: row j is centred at v = (j + 0.5) / size, the
+// order glTexImage2D expects (docs/conventions.md).
+struct Texture {
+    int size = 0;      // texels per period, both axes
+    int channels = 0;
+    std::vector<float> texels;  // size * size * channels, channel-interleaved
+    float at(int i, int j, int c) const { return texels[(size_t(j) * size + i) * channels + c]; }
+    float& at(int i, int j, int c) { return texels[(size_t(j) * size + i) * channels + c]; }
+};
+
+// T_0 ... T_{L-1}: level s has resolution >> s texels per period, each level its own data.
+struct LatentPyramid {
+    int resolution = 0;
+    int channels = 0;
+    std::vector<Texture> levels;
+    int levelCount() const { return int(levels.size()); }
+};
+
+// Fully connected layer, weight row-major [out][in] like a PyTorch Linear.
+struct DenseLayer {
+    int inputs = 0;
+    int outputs = 0;
+    std::vector<float> weight;
+    std::vector<float> bias;
+    float w(int o, int i) const { return weight[size_t(o) * inputs + i]; }
+};
+
+// ReLU between layers, none after the last.
+struct Mlp {
+    std::vector<DenseLayer> layers;
+    int inputs() const { return layers.empty() ? 0 : layers.front().inputs; }
+    int outputs() const { return layers.empty() ? 0 : layers.back().outputs; }
+    int multiplyAdds() const;
+};
+
+enum class Head { YuvExpShadow, Rgb };
+const char* headName(Head head);
+int headOutputs(Head head);
+
+struct OffsetModule {
+    LatentPyramid texture;   // level 0 trained, coarser levels by buildMipChain
+    float minCos = 0.6f;     // the 0.6 of H: u' = u + r (ωo.x, ωo.y) / max(ωo.z, min_cos)
+    Mlp network;             // [T_off(u), ωo.x, ωo.y] -> r
+};
+
+struct Material {
+    std::string name;
+    std::string description;
+    float baseRadius = 0.5f;  // σ0 in level-0 texels
+    LatentPyramid pyramid;
+    std::optional<OffsetModule> offset;
+    Mlp decoder;              // [ωi.x, ωi.y, ωo.x, ωo.y, v_0 .. v_{c-1}] -> head inputs
+    Head head = Head::YuvExpShadow;
+    nlohmann::json training;  // provenance, null when absent
+    std::filesystem::path folder;  // where it was loaded from (empty if built in memory)
+};
+
+Material loadMaterial(const std::filesystem::path& folder);
+// Writes material.json, pyramid.exr and (if present) offset.exr; EXR levels past the material's
+// are filled with 2x2 box downsamples. `half` stores half floats.
+void saveMaterial(const Material& material, const std::filesystem::path& folder, bool half = true);
+// Checks shapes and values of an in-memory material (what loadMaterial checks after parsing).
+void validateMaterial(const Material& material, const std::string& where);
+
+// levels[0] given; level s+1 = 2x2 box average of level s, down to `levels` levels.
+LatentPyramid buildMipChain(const Texture& level0, int levels);
+
+}  // namespace neumip

@@ -1,0 +1,25 @@
+#pragma once
+// A small deterministic material for tests and goldens until trained ones exist, and for
+// tests that need a material with known structure.
+#include <cstdint>
+
+#include "material/material.h"
+
+namespace neumip {
+
+struct TestMaterialOptions {
+    int resolution = 64;
+    int levels = 6;
+    int channels = 7;
+    bool offset = true;
+    int hidden = 25;      // width of the hidden layers
+    int hiddenLayers = 3; // 4 linear layers in all, as in the paper
+    uint32_t seed = 1;
+};
+
+// Latents are smooth periodic patterns (sums of sines with integer frequencies, so they tile)
+// with per-level differences; weights are seeded N(0, 1/fan_in). The output is a plausible
+// bounded-radiance material, not a trained one.
+Material makeTestMaterial(const TestMaterialOptions& options = {});
+
+}  // namespace neumip
