@@ -14,6 +14,11 @@ option(NEUMIP_BUILD_REFERENCE "Build the Embree reference renderer (reference/)"
 option(NEUMIP_BUILD_TRAINER "Build the LibTorch trainer (train/)" ON)
 
 find_package(OpenImageIO REQUIRED)
+# Debian's OpenImageIO config names /usr/include/opencv4 even when OpenCV is not installed;
+# keep only the include folders that exist.
+get_target_property(_oiio_includes OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
+list(FILTER _oiio_includes EXCLUDE REGEX "opencv")
+set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_oiio_includes}")
 find_package(nlohmann_json REQUIRED)
 find_package(glm REQUIRED)
 find_package(CLI11 REQUIRED)

@@ -1,0 +1,13 @@
+#pragma once
+// The neural offset module (NEUMIP.md §4): ray depth r from the offset texture and the view,
+// then the fixed function H turns it into the shifted lookup position u'.
+#include <glm/glm.hpp>
+
+#include "material/material.h"
+
+namespace neumip {
+
+float offsetDepth(const OffsetModule& offset, glm::vec2 uv, float level, glm::vec3 wo);
+glm::vec2 offsetUv(const OffsetModule& offset, glm::vec2 uv, float level, glm::vec3 wo);
+
+}  // namespace neumip
