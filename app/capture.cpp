@@ -1,0 +1,91 @@
+// neumip-capture SCENE.json: renders every shot of a scene script headless and writes PNG
+// (sRGB 8-bit, exposure applied) or EXR (linear float RGBA) files; prints ms/frame per shot.
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "gl/context.h"
+#include "imaging/tonemap.h"
+#include "material/material.h"
+#include "render/renderer.h"
+#include "scene/scene.h"
+
+using namespace neumip;
+
+namespace {
+
+void writeShot(const Shot& shot, const Image& rgba) {
+    if (shot.output.extension() == ".exr") {
+        writeImage(shot.output, rgba);
+        return;
+    }
+    const Image display = toneMap(rgba, shot.exposure);
+    Image rgb(display.width, display.height, 3);
+    for (size_t p = 0; p < size_t(rgb.width) * rgb.height; ++p)
+        for (int c = 0; c < 3; ++c) rgb.pixels[p * 3 + c] = display.pixels[p * 4 + c];
+    writeImage(shot.output, rgb);
+}
+
+double median(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"Render the shots of a NeuMIP scene script headless (docs/scene-format.md)."};
+    std::vector<std::string> scenes;
+    std::string backend = "auto", precision = "half";
+    int frames = 0;
+    bool general = false;
+    app.add_option("scene", scenes, "scene script(s)")->required()->check(CLI::ExistingFile);
+    app.add_option("--backend", backend, "auto, egl, osmesa or glfw")->check(CLI::IsMember({"auto", "egl", "osmesa", "glfw"}));
+    app.add_option("--frames", frames, "timed frames per shot after the first (overrides the scene's \"frames\")");
+    app.add_option("--latents", precision, "latent texture precision")->check(CLI::IsMember({"half", "float"}));
+    app.add_flag("--general", general, "use the general shader instead of one specialised to each shot");
+    CLI11_PARSE(app, argc, argv);
+
+    try {
+        std::vector<Shot> shots;
+        for (const std::string& s : scenes) {
+            std::vector<Shot> more = loadScene(s);
+            shots.insert(shots.end(), more.begin(), more.end());
+        }
+        for (const Shot& shot : shots)
+            if (shot.output.empty()) throw SceneError(fmt::format("shot \"{}\": \"output\" is required for capture", shot.name));
+
+        auto context = gl::createContext(gl::parseBackend(backend));
+        std::fprintf(stderr, "%s: %s, %s\n", context->backendName(), context->renderer().c_str(), context->version().c_str());
+        Renderer renderer(*context);
+        std::map<std::string, Material> materials;
+        const LatentPrecision latents = precision == "float" ? LatentPrecision::Float : LatentPrecision::Half;
+        const ShaderOptions options{.specialise = !general};
+
+        std::printf("%-28s %9s %10s %10s\n", "shot", "size", "first ms", "median ms");
+        for (const Shot& shot : shots) {
+            const std::string key = shot.material.lexically_normal().string();
+            auto it = materials.find(key);
+            if (it == materials.end()) it = materials.emplace(key, loadMaterial(shot.material)).first;
+            if (renderer.material() != &it->second) renderer.setMaterial(it->second, latents);
+
+            const double first = renderer.draw(shot, options);  // includes shader generation and JIT
+            std::vector<double> times;
+            const int n = frames > 0 ? frames : shot.frames;
+            for (int k = 0; k < n; ++k) times.push_back(renderer.draw(shot, options));
+            writeShot(shot, renderer.readback());
+            std::printf("%-28s %4dx%-4d %10.1f %10.2f\n", shot.name.c_str(), renderer.targetWidth(), renderer.targetHeight(),
+                        first, median(times));
+            std::fflush(stdout);
+        }
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "neumip-capture: %s\n", e.what());
+        return 1;
+    }
+    return 0;
+}

@@ -1,0 +1,45 @@
+#include <GL/osmesa.h>
+
+#include <vector>
+
+#include "gl/platform.h"
+
+namespace neumip::gl {
+namespace {
+
+class OsMesaPlatform final : public Platform {
+public:
+    OsMesaPlatform() {
+        // Core profile, newest first: llvmpipe gives 4.5 and refuses 4.6.
+        for (int minor : {5, 3}) {
+            const int major = minor == 5 ? 4 : 3;
+            const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
+                                   OSMESA_CONTEXT_MAJOR_VERSION, major, OSMESA_CONTEXT_MINOR_VERSION, minor, 0};
+            context_ = OSMesaCreateContextAttribs(attribs, nullptr);
+            if (context_) break;
+        }
+        if (!context_) throw ContextError("OSMesaCreateContextAttribs refused GL 4.5 and 3.3 core profiles");
+        makeCurrent();
+    }
+    ~OsMesaPlatform() override { OSMesaDestroyContext(context_); }
+    const char* name() const override { return "osmesa"; }
+    void* procAddress(const char* function) const override {
+        return reinterpret_cast<void*>(OSMesaGetProcAddress(function));
+    }
+    void makeCurrent() override {
+        // Rendering goes to framebuffer objects; the default buffer only has to exist.
+        if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, kSize, kSize))
+            throw ContextError("OSMesaMakeCurrent failed");
+    }
+
+private:
+    static constexpr int kSize = 16;
+    OSMesaContext context_ = nullptr;
+    std::vector<unsigned char> buffer_ = std::vector<unsigned char>(kSize * kSize * 4);
+};
+
+}  // namespace
+
+std::unique_ptr<Platform> createOsMesaPlatform() { return std::make_unique<OsMesaPlatform>(); }
+
+}  // namespace neumip::gl

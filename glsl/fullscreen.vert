@@ -1,0 +1,7 @@
+// A triangle covering the viewport, for flat shots and display passes.
+out vec2 vScreen;
+void main() {
+    vec2 corner = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
+    vScreen = corner;
+    gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
+}

@@ -1,0 +1,17 @@
+// Numeric guards, one named function each; model/guards.h holds the same, with the reasons.
+const float kMaxLogRadiance = 20.0;
+
+float boundedExp(float x) { return exp(min(x, kMaxLogRadiance)); }
+vec3 boundedExp(vec3 x) { return exp(min(x, vec3(kMaxLogRadiance))); }
+
+float offsetCosine(float cosTheta, float minCos) { return max(cosTheta, minCos); }
+
+vec3 sigmoid(vec3 x) { return 1.0 / (1.0 + exp(-x)); }
+
+vec3 finiteOrZero(vec3 c) {
+    // isnan/isinf may be folded away by fast-math compilers; the comparison form survives.
+    bvec3 bad = bvec3(isnan(c.x) || isinf(c.x) || !(abs(c.x) < 3.0e38),
+                      isnan(c.y) || isinf(c.y) || !(abs(c.y) < 3.0e38),
+                      isnan(c.z) || isinf(c.z) || !(abs(c.z) < 3.0e38));
+    return mix(c, vec3(0.0), bvec3(bad));
+}

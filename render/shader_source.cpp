@@ -1,0 +1,125 @@
+#include "render/shader_source.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "glsl_sources.h"
+#include "scene/footprint.h"
+
+namespace neumip {
+
+std::string glslFloat(float value) {
+    std::string s = fmt::format("{:.9g}", value);
+    if (s.find_first_of(".e") == std::string::npos) s += ".0";
+    return s;
+}
+
+std::string generateNetwork(const Mlp& mlp, const std::string& signature, const std::vector<std::string>& inputs,
+                            const std::vector<std::string>& outputs, const std::string& epilogue) {
+    std::string code = signature + " {\n";
+    std::vector<std::string> x = inputs;
+    for (size_t k = 0; k < mlp.layers.size(); ++k) {
+        const DenseLayer& l = mlp.layers[k];
+        const bool last = k + 1 == mlp.layers.size();
+        std::vector<std::string> y;
+        for (int o = 0; o < l.outputs; ++o) {
+            std::string sum = glslFloat(l.bias[o]);
+            for (int i = 0; i < l.inputs; ++i) {
+                const float w = l.w(o, i);
+                if (w == 0.0f) continue;  // an exact zero contributes nothing
+                sum += w < 0.0f ? " - " : " + ";
+                sum += glslFloat(std::abs(w)) + " * " + x[i];
+            }
+            if (last) {
+                code += fmt::format("    {} {};\n", outputs.at(o), sum);
+            } else {
+                const std::string name = fmt::format("h{}_{}", k, o);
+                code += fmt::format("    float {} = max({}, 0.0);\n", name, sum);
+                y.push_back(name);
+            }
+        }
+        x = std::move(y);
+    }
+    return code + epilogue + "}\n";
+}
+
+namespace {
+
+std::vector<std::string> latentInputs(const std::string& array, int channels) {
+    std::vector<std::string> names;
+    for (int c = 0; c < channels; ++c) names.push_back(fmt::format("{}[{}].{}", array, c / 4, "xyzw"[c % 4]));
+    return names;
+}
+
+std::string vec3Literal(glm::vec3 v) {
+    return fmt::format("vec3({}, {}, {})", glslFloat(v.x), glslFloat(v.y), glslFloat(v.z));
+}
+
+glm::vec3 directionFromXy(glm::vec2 xy) {
+    return {xy.x, xy.y, std::sqrt(std::max(0.0f, 1.0f - glm::dot(xy, xy)))};
+}
+
+}  // namespace
+
+ShaderSources generateShaders(const Material& m, const Shot& shot, const ShaderOptions& options) {
+    const bool flat = shot.mode == ShotMode::Flat;
+    const bool hasOffset = m.offset.has_value() && (shot.offset || !options.specialise);
+    const bool general = !options.specialise;
+
+    std::string h = "#version 330 core\n";
+    auto define = [&h](const char* name, const std::string& value) { h += fmt::format("#define {} {}\n", name, value); };
+    define("FLAT", flat ? "1" : "0");
+    define("ORTHOGRAPHIC", shot.camera.type == Camera::Type::Orthographic ? "1" : "0");
+    define("POINT_LIGHT", shot.light.type == Light::Type::Point ? "1" : "0");
+    define("VIEW_LEVEL", shot.view == ShotView::Level ? "1" : "0");
+    define("VIEW_OFFSET", shot.view == ShotView::Offset ? "1" : "0");
+    define("VIEW_LATENT", shot.view == ShotView::Latent ? "1" : "0");
+    define("LATENT_CHANNEL", std::to_string(std::min(shot.latentChannel, m.pyramid.channels - 1)));
+    define("PYRAMID_RESOLUTION", std::to_string(m.pyramid.resolution));
+    define("PYRAMID_LEVELS", std::to_string(m.pyramid.levelCount()));
+    define("BASE_RADIUS", glslFloat(m.baseRadius));
+    define("PIXEL_FILTER_SIGMA", glslFloat(kPixelFilterSigma));
+    define("LATENT_TEXTURES", std::to_string((m.pyramid.channels + 3) / 4));
+    define("HEAD_OUTPUTS", std::to_string(headOutputs(m.head)));
+    define("HEAD_YUV_EXP_SHADOW", m.head == Head::YuvExpShadow ? "1" : "0");
+    define("HAS_OFFSET", hasOffset ? "1" : "0");
+    define("OFFSET_ENABLED", general ? "uOffsetEnabled" : "true");
+    define("SHADOW_ENABLED", general ? "uShadowEnabled" : (shot.shadow ? "true" : "false"));
+    if (flat) {
+        define("FLAT_LEVEL", glslFloat(std::clamp(shot.level, 0.0f, float(m.pyramid.levelCount() - 1))));
+        define("FLAT_WI", vec3Literal(directionFromXy(shot.wi)));
+        define("FLAT_WO", vec3Literal(directionFromXy(shot.wo)));
+    }
+
+    std::string f = h;
+    f += glsl::guards;
+    f += glsl::frame;
+    f += glsl::pyramid;
+    if (hasOffset) {
+        const OffsetModule& off = *m.offset;
+        f += fmt::format("#define OFFSET_TEXTURES {}\n#define OFFSET_LEVELS {}\n#define OFFSET_MIN_COS {}\n",
+                         (off.texture.channels + 3) / 4, off.texture.levelCount(), glslFloat(off.minCos));
+        std::vector<std::string> in = latentInputs("t", off.texture.channels);
+        in.insert(in.end(), {"wo.x", "wo.y"});
+        f += generateNetwork(off.network, "float offsetNetwork(vec4 t[OFFSET_TEXTURES], vec2 wo)", in, {"float r ="},
+                             "    return r;\n");
+        f += glsl::offset;
+    }
+    std::vector<std::string> in{"wi.x", "wi.y", "wo.x", "wo.y"};
+    const std::vector<std::string> latents = latentInputs("v", m.pyramid.channels);
+    in.insert(in.end(), latents.begin(), latents.end());
+    std::vector<std::string> outputs;
+    for (int k = 0; k < m.decoder.outputs(); ++k) outputs.push_back(fmt::format("y[{}] =", k));
+    f += generateNetwork(m.decoder, "void decoderNetwork(vec2 wi, vec2 wo, vec4 v[LATENT_TEXTURES], out float y[HEAD_OUTPUTS])",
+                         in, outputs);
+    f += glsl::decoder;
+    f += glsl::neumip_frag;
+
+    ShaderSources s;
+    s.vertex = "#version 330 core\n" + std::string(flat ? glsl::fullscreen_vert : glsl::mesh_vert);
+    s.fragment = std::move(f);
+    return s;
+}
+
+}  // namespace neumip

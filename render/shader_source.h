@@ -1,0 +1,37 @@
+#pragma once
+// Generates the fragment shader of a material for one scene. Weights are baked into the source
+// as literals: on llvmpipe that ran ~10x faster than a uniform block and compiled ~100x faster.
+// What the scene does not need is left out (docs/rendering.md, "Specialisation").
+#include <string>
+
+#include "material/material.h"
+#include "scene/scene.h"
+
+namespace neumip {
+
+struct ShaderOptions {
+    // false: the general shader: every module compiled in and switched by uniforms (offset,
+    // shadow factor), nothing folded. The images must equal the specialised ones.
+    bool specialise = true;
+};
+
+struct ShaderSources {
+    std::string vertex;
+    std::string fragment;
+};
+
+// GLSL for `shot` rendering `material`; the result depends only on what changes the code
+// (mode, mesh vs flat, light and camera type, view, enabled modules, weights), so it is also
+// the key of the program cache.
+ShaderSources generateShaders(const Material& material, const Shot& shot, const ShaderOptions& options = {});
+
+// Straight-line GLSL for one network: `signature` is the function head, `inputs` the GLSL
+// expressions of its inputs in order, `outputs` the assignment heads ("y[0] =", "float r =")
+// of its outputs, `epilogue` the statements after them.
+std::string generateNetwork(const Mlp& mlp, const std::string& signature, const std::vector<std::string>& inputs,
+                            const std::vector<std::string>& outputs, const std::string& epilogue = "");
+
+// A float literal GLSL reads back to the same float.
+std::string glslFloat(float value);
+
+}  // namespace neumip

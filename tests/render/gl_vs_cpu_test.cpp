@@ -1,0 +1,124 @@
+// GL rendering equals the plain C++ evaluation of M at sampled pixels (NEUMIP.md §7).
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
+#include "gl_fixture.h"
+#include "model/evaluate.h"
+#include "model/frame.h"
+#include "render/renderer.h"
+#include "scene/footprint.h"
+
+namespace neumip {
+namespace {
+
+using testing::loadedTestMaterial;
+using testing::osmesaContext;
+
+// Tolerances. Both sides read the same half-float texels and run the same formulas in float.
+// llvmpipe filters float textures with float weights, so in texture space (flat shots: exact
+// texel-centre uv, fixed level) only the order of float roundings differs: ~1e-7 relative per
+// operation over four 25-term layers and the exp of the head, measured 4e-6 at most; 2e-5 leaves
+// a factor of 5 and still fails on any real formula difference (a sign, a swapped input).
+constexpr float kFlatTolerance = 2e-5f;
+// On a mesh the rasterizer interpolates uv with float barycentrics (~1e-6 relative of |uv| ≈ 3
+// periods, i.e. ~2e-4 level-0 texels at R = 64) and takes derivatives across its 2x2 quad, which
+// the test reproduces from the exact plane geometry; with latent gradients up to ~0.5 per texel
+// and a decoder gain ~3 that bounds the difference near 3e-4 (measured 1.9e-4).
+constexpr float kMeshTolerance = 1e-3f;
+
+glm::vec3 pixelRgb(const Image& image, int x, int row) {
+    return {image.at(x, row, 0), image.at(x, row, 1), image.at(x, row, 2)};
+}
+
+TEST(GlVsCpu, FlatShotsMatchAtEveryLevelAndDirection) {
+    const Material m = loadedTestMaterial();
+    Renderer renderer(osmesaContext());
+    renderer.setMaterial(m);
+    const struct { glm::vec2 wi, wo; float level; bool offset; } cases[] = {
+        {{0.3f, 0.2f}, {0.0f, 0.0f}, 0.0f, true},   {{-0.6f, 0.1f}, {0.4f, -0.3f}, 0.0f, true},
+        {{0.0f, 0.0f}, {0.7f, 0.2f}, 2.0f, true},   {{0.2f, -0.5f}, {-0.5f, 0.5f}, 1.5f, true},
+        {{0.2f, -0.5f}, {-0.5f, 0.5f}, 1.5f, false}, {{0.5f, 0.5f}, {0.1f, 0.1f}, 5.0f, true},
+    };
+    for (const auto& c : cases) {
+        Shot shot;
+        shot.mode = ShotMode::Flat;
+        shot.wi = c.wi;
+        shot.wo = c.wo;
+        shot.level = c.level;
+        shot.offset = c.offset;
+        renderer.draw(shot);
+        const Image image = renderer.readback();
+        ASSERT_EQ(image.width, m.pyramid.resolution);
+        const glm::vec3 wi(c.wi, std::sqrt(1.0f - glm::dot(c.wi, c.wi))), wo(c.wo, std::sqrt(1.0f - glm::dot(c.wo, c.wo)));
+        float worst = 0.0f;
+        for (int row = 0; row < image.height; row += 3)
+            for (int x = 0; x < image.width; x += 3) {
+                // Top-first row `row` is texel row height-1-row: v = 1 - (row + 0.5)/R.
+                const glm::vec2 uv((x + 0.5f) / image.width, 1.0f - (row + 0.5f) / image.height);
+                const glm::vec3 expected = evaluateAtLevel(m, uv, c.level, wi, wo, {.offset = c.offset});
+                const glm::vec3 got = pixelRgb(image, x, row);
+                for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(got[k] - expected[k]));
+            }
+        EXPECT_LT(worst, kFlatTolerance) << "level " << c.level << " wi " << c.wi.x << "," << c.wi.y;
+    }
+}
+
+// Ray through the centre of GL pixel (x, y) (y counted from the bottom) onto the plane y = 0.
+glm::vec3 planeHit(const Shot& shot, float x, float y) {
+    const glm::mat4 inverse =
+        glm::inverse(shot.camera.projection(float(shot.width) / float(shot.height)) * shot.camera.view());
+    const glm::vec2 ndc(2.0f * x / float(shot.width) - 1.0f, 2.0f * y / float(shot.height) - 1.0f);
+    glm::vec4 nearPoint = inverse * glm::vec4(ndc, -1.0f, 1.0f), farPoint = inverse * glm::vec4(ndc, 1.0f, 1.0f);
+    const glm::vec3 a = glm::vec3(nearPoint) / nearPoint.w, b = glm::vec3(farPoint) / farPoint.w;
+    const float t = a.y / (a.y - b.y);
+    return a + t * (b - a);
+}
+
+glm::vec2 planeUv(const Shot& shot, glm::vec3 p) { return glm::vec2((p.x + 1.0f) * 0.5f, (1.0f - p.z) * 0.5f) * shot.uvScale; }
+
+TEST(GlVsCpu, PlaneViewMatchesWithDirectionsAndFootprintFromTheCamera) {
+    const Material m = loadedTestMaterial();
+    Renderer renderer(osmesaContext());
+    renderer.setMaterial(m);
+    Shot shot;
+    shot.width = shot.height = 128;
+    shot.uvScale = glm::vec2(3.0f);
+    shot.camera.position = {0.4f, 1.6f, 2.2f};
+    shot.camera.fovDeg = 40.0f;
+    shot.light.type = Light::Type::Point;
+    shot.light.position = {-1.0f, 1.5f, 0.5f};
+    shot.light.intensity = 2.0f;
+    renderer.draw(shot);
+    const Image image = renderer.readback();
+    int compared = 0;
+    float worst = 0.0f;
+    const Frame frame{{1, 0, 0}, {0, 0, -1}, {0, 1, 0}};
+    for (int y = 0; y + 1 < shot.height; y += 6)  // even pixels: each the corner of its 2x2 quad
+        for (int x = 0; x + 1 < shot.width; x += 6) {
+            if (image.at(x, shot.height - 1 - y, 3) != 1.0f) continue;  // off the plane
+            const glm::vec3 p = planeHit(shot, x + 0.5f, y + 0.5f);
+            if (std::abs(p.x) > 0.98f || std::abs(p.z) > 0.98f) continue;
+            // GL's derivatives are differences across the pixel's 2x2 quad.
+            const glm::vec2 uv = planeUv(shot, p);
+            const glm::vec2 dx = planeUv(shot, planeHit(shot, x + 1.5f, y + 0.5f)) - uv;
+            const glm::vec2 dy = planeUv(shot, planeHit(shot, x + 0.5f, y + 1.5f)) - uv;
+            const float rho = std::max(glm::length(dx), glm::length(dy)) * float(m.pyramid.resolution);
+            const glm::vec3 toLight = shot.light.position - p;
+            Query q;
+            q.uv = uv;
+            q.sigma = kPixelFilterSigma * rho;
+            q.wi = frame.toLocal(glm::normalize(toLight));
+            q.wo = frame.toLocal(glm::normalize(shot.camera.position - p));
+            const glm::vec3 expected = evaluate(m, q) * shot.light.intensity / glm::dot(toLight, toLight);
+            const glm::vec3 got = pixelRgb(image, x, shot.height - 1 - y);
+            for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(got[k] - expected[k]));
+            ++compared;
+        }
+    EXPECT_GT(compared, 100);
+    EXPECT_LT(worst, kMeshTolerance);
+}
+
+}  // namespace
+}  // namespace neumip
