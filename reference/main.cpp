@@ -1,0 +1,68 @@
+// neumip-reference: ground truth for NeuMIP materials (docs/reference.md).
+#include <cstdio>
+#include <exception>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+
+#include "reference/benchmark.h"
+#include "reference/dataset.h"
+#include "reference/scene_render.h"
+#include "reference/source.h"
+
+int main(int argc, char** argv) {
+    using namespace neumip::reference;
+    CLI::App app{"neumip-reference: Embree reference renderer for mesostructure materials"};
+    app.require_subcommand(1);
+
+    DatasetOptions dataset;
+    auto* datasetCommand = app.add_subcommand("dataset", "render a training dataset (docs/dataset-format.md)");
+    datasetCommand->add_option("source", dataset.source, "material source .json")->required();
+    datasetCommand->add_option("--out", dataset.out, "output folder")->required();
+    datasetCommand->add_option("--resolution", dataset.resolution, "texels per period")->check(CLI::Range(1, 8192));
+    datasetCommand->add_option("--pairs", dataset.pairs, "training direction pairs")->check(CLI::Range(0, 100000));
+    datasetCommand->add_option("--validation", dataset.validation, "held-out direction pairs")->check(CLI::Range(0, 100000));
+    datasetCommand->add_option("--spp", dataset.spp, "paths per pixel")->check(CLI::Range(1, 1 << 20));
+    datasetCommand->add_option("--bounces", dataset.bounces, "indirect bounces (0: direct light only)")->check(CLI::Range(0, 64));
+    datasetCommand->add_option("--seed", dataset.seed, "seed of directions and samples");
+    datasetCommand->add_option("--threads", dataset.threads, "worker threads")->check(CLI::Range(1, 256));
+    datasetCommand->add_flag("!--no-progress", dataset.progress, "no progress bar");
+
+    BenchmarkOptions bench;
+    auto* benchCommand = app.add_subcommand("bench", "measure rays/s and the time of a dataset");
+    benchCommand->add_option("source", bench.source, "material source .json")->required();
+    benchCommand->add_option("--resolution", bench.resolution, "texels per period")->check(CLI::Range(1, 8192));
+    benchCommand->add_option("--images", bench.images, "images rendered for the measurement")->check(CLI::Range(1, 10000));
+    benchCommand->add_option("--pairs", bench.datasetPairs, "pairs of the dataset being predicted (train + validation)");
+    benchCommand->add_option("--spp", bench.spp, "paths per pixel")->check(CLI::Range(1, 1 << 20));
+    benchCommand->add_option("--bounces", bench.bounces, "indirect bounces")->check(CLI::Range(0, 64));
+    benchCommand->add_option("--threads", bench.threads, "worker threads")->check(CLI::Range(1, 256));
+    benchCommand->add_option("--seed", bench.seed, "seed");
+
+    RenderOptions render;
+    auto* renderCommand = app.add_subcommand("render", "render a scene script with the real mesostructure (docs/scene-format.md)");
+    renderCommand->add_option("scene", render.scene, "scene .json")->required();
+    renderCommand->add_option("--out", render.out, "output .exr (single shot) or folder; default: the shots' `output` keys");
+    renderCommand->add_option("--spp", render.spp, "paths per pixel")->check(CLI::Range(1, 1 << 20));
+    renderCommand->add_option("--bounces", render.bounces, "indirect bounces")->check(CLI::Range(0, 64));
+    renderCommand->add_option("--threads", render.threads, "worker threads")->check(CLI::Range(1, 256));
+    renderCommand->add_option("--seed", render.seed, "seed");
+    renderCommand->add_flag("!--no-progress", render.progress, "no progress bar");
+
+    CLI11_PARSE(app, argc, argv);
+    try {
+        if (*datasetCommand) {
+            const DatasetReport report = makeDataset(dataset);
+            std::fprintf(stderr, "wrote %s: %.1f s, %.3g rays, %.2f Mrays/s\n", dataset.out.c_str(), report.seconds,
+                         double(report.rays), report.rays / report.seconds * 1e-6);
+        } else if (*benchCommand) {
+            runBenchmark(bench);
+        } else if (*renderCommand) {
+            renderScene(render);
+        }
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "neumip-reference: error: %s\n", e.what());
+        return 1;
+    }
+    return 0;
+}

@@ -1,0 +1,45 @@
+#include "reference/transport.h"
+
+#include <limits>
+
+namespace neumip::reference {
+namespace {
+
+constexpr float kPi = 3.14159265358979323846f;
+// Secondary rays start this far off the surface along its normal: far above float rounding of
+// coordinates of order 1, far below the finest feature (a texel of a 4096² height image).
+constexpr float kRayOffset = 1e-5f;
+
+}  // namespace
+
+glm::vec3 tracePath(const PeriodicScene& scene, const MaterialSource& source, glm::vec3 origin, glm::vec3 direction,
+                    const glm::vec3& wi, int bounces, Random& random, RayCounter& counter) {
+    constexpr float kInf = std::numeric_limits<float>::infinity();
+    glm::vec3 radiance(0.0f), throughput(1.0f);
+    for (int depth = 0;; ++depth) {
+        SurfaceHit hit;
+        ++counter.rays;
+        if (!scene.intersect(origin, direction, kInf, hit)) break;  // escaped: no other light
+        if (!hit.frontFacing) break;  // inside a solid: no light reaches there
+        const Frame frame(hit.normal);
+        const glm::vec3 wo = frame.toLocal(-direction);
+        if (wo.z <= 0.0f) break;
+        const BrdfParameters brdf = source.materials[hit.material].at(glm::vec2(hit.position));
+        const glm::vec3 p = hit.position + kRayOffset * hit.normal;
+        const glm::vec3 wiLocal = frame.toLocal(wi);
+        if (wiLocal.z > 0.0f) {
+            ++counter.rays;
+            if (!scene.occluded(p, wi, kInf)) radiance += throughput * (kPi * wiLocal.z) * evaluateBrdf(brdf, wiLocal, wo);
+        }
+        if (depth == bounces) break;
+        const float xi0 = random.uniform(), xi1 = random.uniform(), xi2 = random.uniform();
+        const BrdfSample s = sampleBrdf(brdf, wo, xi0, xi1, xi2);
+        if (s.weight == glm::vec3(0.0f)) break;
+        throughput *= s.weight;
+        origin = p;
+        direction = glm::normalize(frame.toWorld(s.wi));
+    }
+    return radiance;
+}
+
+}  // namespace neumip::reference

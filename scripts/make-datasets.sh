@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Makes the training datasets of the shipped materials (docs/reference.md, "Datasets"):
+# 200 training + 40 held-out direction pairs at 256² per material, 16 paths per pixel, one
+# indirect bounce, seed 1, into datasets/NAME (git-ignored).
+#
+#   scripts/make-datasets.sh                 # all four, one after the other
+#   scripts/make-datasets.sh wool cliff      # only these
+#
+# Environment: BUILD (default build-ref) holds bin neumip-reference; THREADS (default 2).
+# The output is the same byte for byte for any THREADS.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BUILD=${BUILD:-build-ref}
+THREADS=${THREADS:-2}
+REF="$BUILD/reference/neumip-reference"
+[ -x "$REF" ] || { echo "make-datasets: $REF not built (cmake --build $BUILD --target neumip-reference)" >&2; exit 1; }
+
+dataset() {  # NAME: one seeded, documented command per material
+    "$REF" dataset "sources/$1.json" --out "datasets/$1" \
+        --resolution 256 --pairs 200 --validation 40 --spp 16 --bounces 1 --seed 1 --threads "$THREADS"
+}
+
+materials=("$@")
+[ ${#materials[@]} -gt 0 ] || materials=(cliff specular wool wool_twisted)
+for m in "${materials[@]}"; do
+    [ -f "sources/$m.json" ] || { echo "make-datasets: no source sources/$m.json" >&2; exit 1; }
+    dataset "$m"
+done
