@@ -24,6 +24,10 @@ vec3 falseColor(float t) {  // level view: blue (level 0) -> green -> red (coars
 }
 
 void main() {
+#if VIEW_CONSTANT  // the trivial shader: what rasterisation and the framebuffer cost alone
+    fragColor = vec4(0.5, 0.5, 0.5, 1.0);
+    return;
+#endif
 #if FLAT
     vec2 uv = gl_FragCoord.xy / float(PYRAMID_RESOLUTION);
     float level = FLAT_LEVEL;

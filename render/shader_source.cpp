@@ -75,6 +75,7 @@ ShaderSources generateShaders(const Material& m, const Shot& shot, const ShaderO
     define("VIEW_LEVEL", shot.view == ShotView::Level ? "1" : "0");
     define("VIEW_OFFSET", shot.view == ShotView::Offset ? "1" : "0");
     define("VIEW_LATENT", shot.view == ShotView::Latent ? "1" : "0");
+    define("VIEW_CONSTANT", shot.view == ShotView::Constant ? "1" : "0");
     define("LATENT_CHANNEL", std::to_string(std::min(shot.latentChannel, m.pyramid.channels - 1)));
     define("PYRAMID_RESOLUTION", std::to_string(m.pyramid.resolution));
     define("PYRAMID_LEVELS", std::to_string(m.pyramid.levelCount()));

@@ -117,7 +117,8 @@ ShotView parseView(const std::string& v, const Reader& r) {
     if (v == "level") return ShotView::Level;
     if (v == "offset") return ShotView::Offset;
     if (v == "latent") return ShotView::Latent;
-    r.fail("view", fmt::format("unknown view \"{}\" (radiance, level, offset, latent)", v));
+    if (v == "constant") return ShotView::Constant;
+    r.fail("view", fmt::format("unknown view \"{}\" (radiance, level, offset, latent, constant)", v));
 }
 
 const char* viewName(ShotView v) {
@@ -125,6 +126,7 @@ const char* viewName(ShotView v) {
         case ShotView::Level: return "level";
         case ShotView::Offset: return "offset";
         case ShotView::Latent: return "latent";
+        case ShotView::Constant: return "constant";
         default: return "radiance";
     }
 }

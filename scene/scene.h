@@ -36,7 +36,7 @@ struct Light {
 };
 
 enum class ShotMode { Mesh, Flat };
-enum class ShotView { Radiance, Level, Offset, Latent };
+enum class ShotView { Radiance, Level, Offset, Latent, Constant };  // Constant: the benchmark floor
 
 struct Shot {
     std::string name;

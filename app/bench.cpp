@@ -1,0 +1,121 @@
+// neumip-bench: ms/frame of the renderer, variants interleaved round-robin so that machine noise
+// hits them alike. Prints the median (and min) over the timed frames after a warm-up, and the
+// first-frame time (shader generation + compile + llvmpipe JIT).
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "gl/context.h"
+#include "material/material.h"
+#include "material/test_material.h"
+#include "render/renderer.h"
+
+using namespace neumip;
+
+namespace {
+
+struct Variant {
+    std::string name;
+    Shot shot;
+    ShaderOptions options;
+    double firstMs = 0.0;
+    std::vector<double> times;
+};
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+Shot planeShot(int size) {
+    Shot s;
+    s.mesh = "plane";
+    s.width = s.height = size;
+    s.uvScale = glm::vec2(4.0f);
+    // Head-on, filling the frame: every pixel runs the full shader.
+    s.camera.position = {0.0f, 1.2f, 0.0f};
+    s.camera.up = {0.0f, 0.0f, -1.0f};
+    s.camera.fovDeg = 60.0f;
+    s.light.type = Light::Type::Point;
+    s.light.position = {0.5f, 1.0f, 0.3f};
+    return s;
+}
+
+Shot sphereShot(int size) {
+    Shot s;
+    s.mesh = "sphere";
+    s.width = s.height = size;
+    s.uvScale = {4.0f, 2.0f};
+    s.camera.position = {0.0f, 0.0f, -3.0f};
+    s.light.type = Light::Type::Point;
+    s.light.position = {-2.0f, 0.0f, -3.0f};
+    s.light.intensity = 12.0f;
+    return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"Benchmark the NeuMIP renderer (ms/frame, medians of interleaved runs)."};
+    std::string backend = "osmesa", materialPath, precision = "half";
+    int frames = 15, warmup = 2;
+    std::vector<int> sizes{512, 1024};
+    bool compareGeneral = false;
+    app.add_option("--backend", backend, "osmesa, egl, glfw or auto")->check(CLI::IsMember({"auto", "egl", "osmesa", "glfw"}));
+    app.add_option("--material", materialPath, "material folder (default: the shipped wool_twisted, else the test material)");
+    app.add_option("--frames", frames, "timed frames per variant (median reported)")->check(CLI::PositiveNumber);
+    app.add_option("--warmup", warmup, "untimed frames per variant after the first");
+    app.add_option("--sizes", sizes, "image sizes");
+    app.add_option("--latents", precision, "latent precision")->check(CLI::IsMember({"half", "float"}));
+    app.add_flag("--general", compareGeneral, "also time the general (unspecialised) shader of each variant");
+    CLI11_PARSE(app, argc, argv);
+
+    try {
+        auto context = gl::createContext(gl::parseBackend(backend));
+        Material material;
+        if (materialPath.empty() && std::filesystem::exists("materials/wool_twisted.neumip")) materialPath = "materials/wool_twisted.neumip";
+        material = materialPath.empty() ? makeTestMaterial({.resolution = 256, .levels = 8}) : loadMaterial(materialPath);
+        std::printf("backend %s | %s | %s\nmaterial %s: %dx%d, %d levels, %d channels, offset %s, decoder %d MACs, offset %d MACs\n",
+                    context->backendName(), context->renderer().c_str(), context->version().c_str(),
+                    materialPath.empty() ? "synthetic test material" : materialPath.c_str(), material.pyramid.resolution,
+                    material.pyramid.resolution, material.pyramid.levelCount(), material.pyramid.channels,
+                    material.offset ? "yes" : "no", material.decoder.multiplyAdds(),
+                    material.offset ? material.offset->network.multiplyAdds() : 0);
+        Renderer renderer(*context);
+        renderer.setMaterial(material, precision == "float" ? LatentPrecision::Float : LatentPrecision::Half);
+
+        std::vector<Variant> variants;
+        for (int size : sizes)
+            for (const char* mesh : {"plane", "sphere"}) {
+                const Shot base = std::string(mesh) == "plane" ? planeShot(size) : sphereShot(size);
+                Shot full = base, noOffset = base, floor = base;
+                noOffset.offset = false;
+                floor.view = ShotView::Constant;
+                variants.push_back({fmt::format("{} {}² full", mesh, size), full, {}});
+                if (compareGeneral) variants.push_back({fmt::format("{} {}² full, general shader", mesh, size), full, {.specialise = false}});
+                if (material.offset) variants.push_back({fmt::format("{} {}² no offset", mesh, size), noOffset, {}});
+                variants.push_back({fmt::format("{} {}² trivial shader", mesh, size), floor, {}});
+            }
+        for (Variant& v : variants) {
+            v.firstMs = renderer.draw(v.shot, v.options);  // generation + compile + JIT + draw
+            for (int k = 0; k < warmup; ++k) renderer.draw(v.shot, v.options);
+        }
+        for (int k = 0; k < frames; ++k)
+            for (Variant& v : variants) v.times.push_back(renderer.draw(v.shot, v.options));
+
+        std::printf("\n%-36s %12s %10s %10s\n", "variant", "first frame", "median ms", "min ms");
+        for (const Variant& v : variants)
+            std::printf("%-36s %9.0f ms %10.2f %10.2f\n", v.name.c_str(), v.firstMs, median(v.times),
+                        *std::min_element(v.times.begin(), v.times.end()));
+        std::printf("(%d frames each, interleaved; first frame includes shader generation and JIT)\n", frames);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "neumip-bench: %s\n", e.what());
+        return 1;
+    }
+    return 0;
+}
