@@ -1,0 +1,31 @@
+#pragma once
+// neumip-view: a GLFW window rendering a NeuMIP material live with a mouse-controlled light and a
+// Dear ImGui panel (docs/viewer.md).
+#include <filesystem>
+#include <vector>
+
+#include "render/gpu_material.h"
+
+namespace neumip::viewer {
+
+struct ViewerOptions {
+    std::vector<std::filesystem::path> materialFolders;  // searched for *.neumip, in order
+    std::filesystem::path material;   // the material to open; empty: the default one
+    std::filesystem::path scene;      // start from the first shot of this scene file
+    int width = 1024, height = 640;   // window size without a scene (a scene's shot sets it)
+    int frames = 0;                   // > 0: exit after this many rendered frames
+    std::filesystem::path screenshot;        // after the last frame: the render, as neumip-capture writes it
+    std::filesystem::path windowScreenshot;  // after the last frame: the whole window
+    std::filesystem::path screenshotFolder = ".";  // where S writes
+    bool showPanel = true;
+    bool vsync = true;
+    bool fullscreen = false;
+    float renderScale = 1.0f;
+    LatentPrecision latents = LatentPrecision::Half;
+};
+
+// Runs until the window closes (or `frames` frames); returns the exit status. Startup errors
+// (no material, no display) throw with a message.
+int runViewer(const ViewerOptions& options);
+
+}  // namespace neumip::viewer

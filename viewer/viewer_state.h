@@ -1,0 +1,46 @@
+#pragma once
+// What the viewer shows and how: the shot being rendered plus the settings that are not part of a
+// scene file. The panel and the input handlers edit it; the frame loop renders it.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "scene/scene.h"
+
+namespace neumip::viewer {
+
+struct ViewerState {
+    Shot shot;          // rendered each frame; width and height follow the window
+    Shot initial;       // what R goes back to
+    float lightDistance = 3.0f;  // point light: distance from the camera target
+    float renderScale = 1.0f;    // render size / framebuffer size (1, 1/2, 1/4)
+    bool vsync = true;
+    bool showPanel = true;
+    std::string objPath;         // the OBJ the mesh picker loads
+    std::vector<std::filesystem::path> materialFolders;
+    std::vector<std::filesystem::path> materials;
+    std::string message;         // last status line (screenshot written, error)
+    bool messageIsError = false;
+};
+
+// The settings that select a different shader program: when they change, the next frame may
+// compile (the viewer shows a note first). Mirrors the inputs render/shader_source.h lists.
+struct ProgramSettings {
+    std::filesystem::path material;
+    ShotMode mode;
+    std::string mesh;
+    Camera::Type camera;
+    Light::Type light;
+    ShotView view;
+    int latentChannel;
+    bool offset, shadow;
+    bool operator==(const ProgramSettings&) const = default;
+};
+
+inline ProgramSettings programSettings(const Shot& s) {
+    return {s.material, s.mode, s.mesh, s.camera.type, s.light.type, s.view, s.latentChannel, s.offset, s.shadow};
+}
+
+}  // namespace neumip::viewer
