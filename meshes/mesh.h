@@ -24,7 +24,7 @@ struct Mesh {
 Mesh makePlane();
 // Unit sphere, poles on y. u = φ/2π (φ from +z toward +x), v = (latitude + π/2)/π; the tangent
 // (cos φ, 0, -sin φ) is defined at the poles (one pole vertex per segment) and across the seam.
-Mesh makeSphere(int segments = 32, int rings = 16);
+Mesh makeSphere(int segments = 64, int rings = 32);
 // "plane", "sphere" or a Wavefront OBJ path (positions, normals and uv required; tangents are
 // computed from the uv layout). Throws std::runtime_error naming the file and line.
 Mesh loadMesh(const std::string& nameOrPath);

@@ -1,0 +1,82 @@
+#!/usr/bin/python3
+"""Plots neumip-train CSV logs: loss and held-out validation PSNR over training time.
+
+  plot_training.py LOG.csv OUT.png [--title TITLE]       one run: loss + PSNR per level
+  plot_training.py --combined OUT.png A.csv B.csv ...    several runs: mean PSNR over time
+
+Uses Debian's python3-matplotlib (run it with /usr/bin/python3).
+"""
+import argparse
+import csv
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def read_log(path):
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        raise SystemExit(f"{path}: no rows")
+    levels = sorted((k for k in rows[0] if k.startswith("val_psnr_l")), key=lambda k: int(k[len("val_psnr_l"):]))
+    return rows, levels
+
+
+def minutes(rows):
+    return [float(r["seconds"]) / 60 for r in rows]
+
+
+def plot_one(log, out, title):
+    rows, levels = read_log(log)
+    t = minutes(rows)
+    fig, (ax_loss, ax_psnr) = plt.subplots(1, 2, figsize=(11, 4))
+    loss = [(x, float(r["loss"])) for x, r in zip(t, rows) if r["loss"] not in ("", "nan")]
+    ax_loss.semilogy([x for x, _ in loss], [y for _, y in loss])
+    ax_loss.set_xlabel("training time (min)")
+    ax_loss.set_ylabel("training loss (mean since previous row)")
+    ax_loss.grid(True, which="both", alpha=0.3)
+    for key in levels:
+        ax_psnr.plot(t, [float(r[key]) for r in rows], label="level " + key[len("val_psnr_l"):], linewidth=1)
+    ax_psnr.plot(t, [float(r["val_psnr_mean"]) for r in rows], "k", label="mean", linewidth=2)
+    ax_psnr.set_xlabel("training time (min)")
+    ax_psnr.set_ylabel("held-out PSNR (dB, watched subset)")
+    ax_psnr.grid(True, alpha=0.3)
+    ax_psnr.legend(fontsize=7, ncol=2)
+    fig.suptitle(title or os.path.basename(log))
+    fig.tight_layout()
+    fig.savefig(out, dpi=90)
+
+
+def plot_combined(out, logs):
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for log in logs:
+        rows, _ = read_log(log)
+        ax.plot(minutes(rows), [float(r["val_psnr_mean"]) for r in rows],
+                label=os.path.splitext(os.path.basename(log))[0])
+    ax.set_xlabel("training time (min)")
+    ax.set_ylabel("held-out PSNR, mean over levels (dB)")
+    ax.grid(True, alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(out, dpi=90)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--combined", metavar="OUT.png")
+    p.add_argument("--title")
+    p.add_argument("files", nargs="+")
+    a = p.parse_args()
+    if a.combined:
+        plot_combined(a.combined, a.files)
+    else:
+        if len(a.files) != 2:
+            p.error("expected LOG.csv OUT.png")
+        plot_one(a.files[0], a.files[1], a.title)
+
+
+if __name__ == "__main__":
+    main()

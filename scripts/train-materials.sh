@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Trains the shipped materials from the reference datasets, one after another, each by one
+# seeded command (docs/training.md). The commands are printed before they run.
+#
+#   scripts/train-materials.sh [NAME ...]     default: all five, in the order below
+#
+# Environment: BUILD (build folder holding train/neumip-train, default build-train), THREADS
+# (default 1: measured faster than 2 on this machine, docs/training.md).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BUILD=${BUILD:-build-train}
+THREADS=${THREADS:-1}
+TRAIN="$BUILD/train/neumip-train"
+
+# The shipped configuration: 256² pyramid, 8 levels, 7 channels, 4 x 25 networks (defaults).
+COMMON="--resolution 256 --base-radius 0.5 --levels 8 --channels 7 --seed 1 --threads $THREADS"
+COMMON+=" --iterations 14000 --batch 16384 --lr 3e-3 --final-lr 3e-4 --max-minutes 11"
+
+declare -A DATASET=([cliff]=cliff [specular]=specular [wool]=wool [wool_twisted]=wool_twisted
+                    [wool_twisted_nooffset]=wool_twisted)
+declare -A EXTRA=([cliff]="" [specular]="--loss mse+l1" [wool]="" [wool_twisted]=""
+                  [wool_twisted_nooffset]="--no-offset")
+declare -A DESCRIPTION=(
+  [cliff]="Layered cliff rock heightfield, trained from the reference renderer (full NeuMIP model)"
+  [specular]="Glossy embossed metal, trained with MSE + 0.1 L1 (full NeuMIP model)"
+  [wool]="Woven wool yarn, trained from the reference renderer (full NeuMIP model)"
+  [wool_twisted]="Twisted woven wool yarn, trained from the reference renderer (full NeuMIP model)"
+  [wool_twisted_nooffset]="Twisted woven wool without the neural offset (the paper's baseline neural MBTF)")
+
+names=("$@")
+[ ${#names[@]} -gt 0 ] || names=(cliff specular wool wool_twisted wool_twisted_nooffset)
+mkdir -p docs/training "$BUILD/checkpoints"
+for name in "${names[@]}"; do
+  [ -n "${DATASET[$name]+x}" ] || { echo "unknown material $name" >&2; exit 2; }
+  cmd=("$TRAIN" "datasets/${DATASET[$name]}" --out "materials/$name.neumip" --name "$name"
+       --description "${DESCRIPTION[$name]}" $COMMON ${EXTRA[$name]}
+       --log "docs/training/$name.csv" --checkpoint "$BUILD/checkpoints/$name.ckpt")
+  echo "+ ${cmd[*]}"
+  "${cmd[@]}"
+  /usr/bin/python3 scripts/plot_training.py "docs/training/$name.csv" "docs/training/$name.png" --title "$name"
+done
