@@ -73,6 +73,7 @@ void writeMipmappedExr(const std::filesystem::path& file, const std::vector<Text
         spec.tile_width = spec.tile_height = tile;
         spec.attribute("compression", "zip");
         spec.attribute("openexr:levelmode", 1);  // MIPMAP_LEVELS
+        spec.attribute("textureformat", "Plain Texture");  // what makes the EXR writer accept MIP levels
         spec.channelnames.clear();
         for (int c = 0; c < channels; ++c) spec.channelnames.push_back(fmt::format("{}{:02d}", channelPrefix, c));  // EXR sorts channel names: pad
         const auto mode = s == 0 ? OIIO::ImageOutput::Create : OIIO::ImageOutput::AppendMIPLevel;
