@@ -120,6 +120,9 @@ void cameraSection(ViewerState& state, PanelActions& actions) {
     if (ImGui::Combo("render size", &scale, "window\0half\0quarter\0")) state.renderScale = scale == 0 ? 1.0f : scale == 1 ? 0.5f : 0.25f;
     if (ImGui::Checkbox("vsync", &state.vsync)) actions.vsyncChanged = true;
     ImGui::SameLine();
+    ImGui::Checkbox("redraw every frame", &state.continuous);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("otherwise the material is drawn only when something changed");
+    ImGui::SameLine();
     if (ImGui::Button("reset (R)")) actions.reset = true;
     ImGui::SameLine();
     if (ImGui::Button("screenshot (S)")) actions.screenshot = true;

@@ -54,6 +54,7 @@ constexpr float kKeyPanPixelsPerSecond = 300.0f;
 class Viewer {
 public:
     explicit Viewer(const ViewerOptions& o) : options_(o) {
+        startMs_ = millisecondsSinceLaunch();
         state_.materialFolders = o.materialFolders;
         state_.materials = findMaterials(o.materialFolders);
         Shot shot = defaultShot(o.width, o.height);
@@ -110,6 +111,7 @@ private:
     void setLightFromCursor(glm::vec2 cursor, glm::vec2 window);
     void toggleFullscreen();
     void saveKeyScreenshot();
+    bool mustDraw() const;
     bool drawFrame();  // false: the draw failed (message shown, last good settings restored)
     PanelInfo panelInfo(int renderWidth, int renderHeight) const;
     void report() const;
@@ -124,10 +126,11 @@ private:
     std::optional<Shot> drawn_;                 // the shot of the image in the render target
     std::optional<ProgramSettings> drawnProgram_;
     bool noteShown_ = false;
+    int idleFrames_ = 0;
     bool screenshotRequested_ = false;
     bool leftDragging_ = false;
     RollingMedian gpuMs_, frameMs_, drawMs_;
-    double materialMs_ = 0, windowMs_ = 0, firstDrawMs_ = 0, firstFrameMs_ = 0;
+    double startMs_ = 0, materialMs_ = 0, windowMs_ = 0, firstDrawMs_ = 0, firstFrameMs_ = 0, noteFrameMs_ = 0;
     int windowedPos_[2] = {0, 0}, windowedSize_[2] = {0, 0};
 };
 
@@ -261,6 +264,14 @@ void Viewer::saveKeyScreenshot() {
     std::fprintf(stderr, "neumip-view: %s\n", state_.message.c_str());
 }
 
+bool Viewer::mustDraw() const {
+    if (!drawn_ || options_.frames > 0 || state_.continuous) return true;
+    // The image is redrawn when anything that changes it changed; exposure only changes the display.
+    Shot a = state_.shot, b = *drawn_;
+    a.exposure = b.exposure = 0.0f;
+    return a.toJson("/") != b.toJson("/");
+}
+
 bool Viewer::drawFrame() {
     try {
         const bool first = !drawn_.has_value() && firstDrawMs_ == 0.0;
@@ -308,7 +319,10 @@ int Viewer::run() {
     auto lastSwap = Clock::now();
     bool lastSwapDrew = false;
     while (!glfwWindowShouldClose(window_)) {
-        glfwPollEvents();
+        // Nothing changes without input when the image is up to date: sleep until an event (the
+        // timeout lets the panel's own timers, e.g. tooltips, run).
+        if (idleFrames_ > 2 && options_.frames == 0) glfwWaitEventsTimeout(0.25);
+        else glfwPollEvents();
         int fbWidth = 0, fbHeight = 0;
         glfwGetFramebufferSize(window_, &fbWidth, &fbHeight);
         if (fbWidth <= 0 || fbHeight <= 0) {  // minimised: nothing to draw, sleep until something happens
@@ -332,10 +346,13 @@ int Viewer::run() {
         if (drawnProgram_ != programSettings(s) && !noteShown_) {
             drawNote(drawnProgram_ ? "compiling shader ..." : "compiling shader for the first frame ...");
             noteShown_ = true;
-        } else {
+        } else if (mustDraw()) {
             drew = drawFrame();
             noteShown_ = false;
+        } else {
+            drawn_->exposure = s.exposure;  // exposure is applied by present(): no new render needed
         }
+        idleFrames_ = drew ? 0 : idleFrames_ + 1;
         if (state_.showPanel && s.mode == ShotMode::Mesh) {
             const glm::vec3 d = s.light.type == Light::Type::Directional ? s.light.direction : s.light.position - s.camera.target;
             drawLightIndicator(lightDirectionToDisk(d, OrbitCamera::fromCamera(s.camera).azimuth), leftDragging_);
@@ -356,6 +373,7 @@ int Viewer::run() {
                 writeImage(options_.windowScreenshot, readWindow(context_->api(), fbWidth, fbHeight));
         }
         glfwSwapBuffers(window_);
+        if (!drew && noteFrameMs_ == 0.0) noteFrameMs_ = millisecondsSinceLaunch();
         if (drew && firstFrameMs_ == 0.0) firstFrameMs_ = millisecondsSinceLaunch();
         if (drew && lastSwapDrew) frameMs_.add(msSince(lastSwap));
         lastSwap = Clock::now();
@@ -370,12 +388,13 @@ int Viewer::run() {
 void Viewer::report() const {
     std::fprintf(stderr,
                  "neumip-view: %s, %s, %s\n"
-                 "neumip-view: first frame %.0f ms after launch (material load %.0f ms, window and GL %.0f ms, "
-                 "first draw with shader generation and compile %.0f ms)\n"
+                 "neumip-view: first frame %.0f ms after launch (process start to viewer %.0f ms, material load %.0f ms, "
+                 "window, GL and panel set-up %.0f ms, window with the compiling note at %.0f ms, first draw with "
+                 "shader generation and compile %.0f ms)\n"
                  "neumip-view: median of the last %zu frames: material pass %.2f ms (GL timer query), draw() %.2f ms "
                  "(wall, with glFinish), %.2f ms between frames\n",
                  context_->backendName(), context_->renderer().c_str(), context_->version().c_str(), firstFrameMs_,
-                 materialMs_, windowMs_, firstDrawMs_, gpuMs_.size(), gpuMs_.median(), drawMs_.median(), frameMs_.median());
+                 startMs_, materialMs_, windowMs_, noteFrameMs_, firstDrawMs_, gpuMs_.size(), gpuMs_.median(), drawMs_.median(), frameMs_.median());
 }
 
 }  // namespace

@@ -18,6 +18,7 @@ struct ViewerState {
     float renderScale = 1.0f;    // render size / framebuffer size (1, 1/2, 1/4)
     bool vsync = true;
     bool showPanel = true;
+    bool continuous = false;     // redraw every frame even when nothing changed (for timing)
     std::string objPath;         // the OBJ the mesh picker loads
     std::vector<std::filesystem::path> materialFolders;
     std::vector<std::filesystem::path> materials;
