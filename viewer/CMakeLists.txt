@@ -7,7 +7,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 find_package(glfw3 REQUIRED)
 
-add_library(neumip_viewer_core light_mapping.cpp orbit_camera.cpp material_catalog.cpp material_slot.cpp
+add_library(neumip_viewer_core input.cpp light_mapping.cpp orbit_camera.cpp material_catalog.cpp material_slot.cpp
             rolling_median.cpp)
 target_include_directories(neumip_viewer_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(neumip_viewer_core PUBLIC neumip_scene neumip_material glm::glm fmt::fmt)

@@ -16,6 +16,7 @@
 #include "gl/platform_glfw.h"
 #include "render/renderer.h"
 #include "viewer/gpu_timer.h"
+#include "viewer/input.h"
 #include "viewer/launch_clock.h"
 #include "viewer/light_mapping.h"
 #include "viewer/material_catalog.h"
@@ -47,9 +48,6 @@ Shot defaultShot(int width, int height) {
     s.light.direction = glm::normalize(glm::vec3(-0.4f, 0.8f, 0.45f));
     return s;
 }
-
-// Pan speed of the arrow keys, in window pixels per second of holding.
-constexpr float kKeyPanPixelsPerSecond = 300.0f;
 
 class Viewer {
 public:
@@ -108,7 +106,6 @@ private:
     void handleInput(float seconds);
     void applyActions(const PanelActions& a);
     void selectMaterial(const fs::path& path);
-    void setLightFromCursor(glm::vec2 cursor, glm::vec2 window);
     void toggleFullscreen();
     void saveKeyScreenshot();
     bool mustDraw() const;
@@ -152,60 +149,33 @@ void Viewer::initImGui() {
     ImGui_ImplOpenGL3_Init("#version 330 core");
 }
 
-void Viewer::setLightFromCursor(glm::vec2 cursor, glm::vec2 window) {
-    Shot& s = state_.shot;
-    if (s.mode == ShotMode::Flat) {
-        // Texture space: the disk is the local xy of ωi (plane frame: x right, y up the image).
-        // 0.999 keeps x² + y² < 1, the scene format's bound.
-        s.wi = 0.999f * cursorToDisk(cursor, window);
-        return;
-    }
-    const float azimuth = OrbitCamera::fromCamera(s.camera).azimuth;
-    const glm::vec3 d = cursorToLightDirection(cursor, window, azimuth);
-    if (s.light.type == Light::Type::Directional) s.light.direction = d;
-    else s.light.position = s.camera.target + state_.lightDistance * d;
-}
-
 void Viewer::handleInput(float seconds) {
     const ImGuiIO& io = ImGui::GetIO();
-    Shot& s = state_.shot;
-    const glm::vec2 window(io.DisplaySize.x, io.DisplaySize.y);
-    if (!io.WantCaptureMouse) {
-        const glm::vec2 cursor(io.MousePos.x, io.MousePos.y);
-        const glm::vec2 delta(io.MouseDelta.x, io.MouseDelta.y);
-        leftDragging_ = ImGui::IsMouseDown(ImGuiMouseButton_Left);
-        if (leftDragging_ && ImGui::IsMousePosValid()) setLightFromCursor(cursor, window);
-        if (s.mode == ShotMode::Mesh) {
-            OrbitCamera orbit = OrbitCamera::fromCamera(s.camera);
-            bool moved = false;
-            if (ImGui::IsMouseDown(ImGuiMouseButton_Right) && (delta.x != 0 || delta.y != 0)) orbit.orbit(delta), moved = true;
-            if (ImGui::IsMouseDown(ImGuiMouseButton_Middle) && (delta.x != 0 || delta.y != 0)) orbit.pan(delta, window.y), moved = true;
-            if (io.MouseWheel != 0.0f) orbit.zoom(io.MouseWheel), moved = true;
-            if (moved) s.camera = orbit.camera();
-        }
-    } else {
-        leftDragging_ = false;
-    }
-    if (io.WantCaptureKeyboard) return;
-    if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) glfwSetWindowShouldClose(window_, GLFW_TRUE);
-    if (ImGui::IsKeyPressed(GLFW_KEY_S, false)) screenshotRequested_ = true;
-    if (ImGui::IsKeyPressed(GLFW_KEY_R, false)) {
-        PanelActions reset;
-        reset.reset = true;
-        applyActions(reset);
-    }
-    if (ImGui::IsKeyPressed(GLFW_KEY_F, false)) toggleFullscreen();
-    if (ImGui::IsKeyPressed(GLFW_KEY_H, false)) state_.showPanel = !state_.showPanel;
-    glm::vec2 pan(0.0f);
-    if (ImGui::IsKeyDown(GLFW_KEY_LEFT)) pan.x += 1.0f;
-    if (ImGui::IsKeyDown(GLFW_KEY_RIGHT)) pan.x -= 1.0f;
-    if (ImGui::IsKeyDown(GLFW_KEY_UP)) pan.y += 1.0f;
-    if (ImGui::IsKeyDown(GLFW_KEY_DOWN)) pan.y -= 1.0f;
-    if (s.mode == ShotMode::Mesh && (pan.x != 0 || pan.y != 0)) {
-        OrbitCamera orbit = OrbitCamera::fromCamera(s.camera);
-        orbit.pan(pan * kKeyPanPixelsPerSecond * seconds, window.y);
-        s.camera = orbit.camera();
-    }
+    InputFrame in;
+    in.windowSize = {io.DisplaySize.x, io.DisplaySize.y};
+    in.cursor = {io.MousePos.x, io.MousePos.y};
+    in.cursorValid = ImGui::IsMousePosValid();
+    in.cursorDelta = {io.MouseDelta.x, io.MouseDelta.y};
+    in.left = ImGui::IsMouseDown(ImGuiMouseButton_Left);
+    in.right = ImGui::IsMouseDown(ImGuiMouseButton_Right);
+    in.middle = ImGui::IsMouseDown(ImGuiMouseButton_Middle);
+    in.wheel = io.MouseWheel;
+    in.uiWantsMouse = io.WantCaptureMouse;
+    in.uiWantsKeyboard = io.WantCaptureKeyboard;
+    // The GLFW back end of Dear ImGui 1.86 keeps GLFW key codes in io.KeysDown.
+    in.keyScreenshot = ImGui::IsKeyPressed(GLFW_KEY_S, false);
+    in.keyReset = ImGui::IsKeyPressed(GLFW_KEY_R, false);
+    in.keyFullscreen = ImGui::IsKeyPressed(GLFW_KEY_F, false);
+    in.keyPanel = ImGui::IsKeyPressed(GLFW_KEY_H, false);
+    in.keyQuit = ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false);
+    in.keyPan = {float(ImGui::IsKeyDown(GLFW_KEY_RIGHT)) - float(ImGui::IsKeyDown(GLFW_KEY_LEFT)),
+                 float(ImGui::IsKeyDown(GLFW_KEY_UP)) - float(ImGui::IsKeyDown(GLFW_KEY_DOWN))};
+    in.seconds = seconds;
+    const InputActions a = applyInput(state_, in);
+    leftDragging_ = a.draggingLight;
+    if (a.screenshot) screenshotRequested_ = true;
+    if (a.fullscreen) toggleFullscreen();
+    if (a.quit) glfwSetWindowShouldClose(window_, GLFW_TRUE);
 }
 
 void Viewer::selectMaterial(const fs::path& path) {
@@ -225,13 +195,7 @@ void Viewer::applyActions(const PanelActions& a) {
             state_.materials.push_back(current);
     }
     if (a.material && *a.material < state_.materials.size()) selectMaterial(state_.materials[*a.material]);
-    if (a.reset) {
-        const fs::path material = state_.shot.material;
-        state_.shot = state_.initial;
-        state_.shot.material = material;
-        if (state_.shot.light.type == Light::Type::Point)
-            state_.lightDistance = glm::length(state_.shot.light.position - state_.shot.camera.target);
-    }
+    if (a.reset) resetView(state_);
     if (a.vsyncChanged) glfwSwapInterval(state_.vsync ? 1 : 0);
     if (a.screenshot) screenshotRequested_ = true;
 }

@@ -1,6 +1,6 @@
 # The math tests need none of the image libraries: --as-needed drops the ~270 shared libraries
 # OpenImageIO would load at every start (about a second each on this machine, per test).
-add_executable(viewer_math_tests light_mapping_test.cpp orbit_camera_test.cpp rolling_median_test.cpp)
+add_executable(viewer_math_tests input_test.cpp light_mapping_test.cpp orbit_camera_test.cpp rolling_median_test.cpp)
 target_link_libraries(viewer_math_tests PRIVATE neumip_viewer_core GTest::gtest_main)
 target_link_options(viewer_math_tests PRIVATE -Wl,--as-needed)
 gtest_discover_tests(viewer_math_tests DISCOVERY_TIMEOUT 60)
