@@ -96,9 +96,10 @@ int main(int argc, char** argv) {
                 Shot full = base, noOffset = base, floor = base;
                 noOffset.offset = false;
                 floor.view = ShotView::Constant;
-                variants.push_back({fmt::format("{} {}² full", mesh, size), full, {}});
+                variants.push_back({fmt::format("{} {}² full", mesh, size), full, {.foldSceneConstants = true}});
                 if (compareGeneral) variants.push_back({fmt::format("{} {}² full, general shader", mesh, size), full, {.specialise = false}});
-                if (material.offset) variants.push_back({fmt::format("{} {}² no offset", mesh, size), noOffset, {}});
+                if (material.offset)
+                    variants.push_back({fmt::format("{} {}² no offset", mesh, size), noOffset, {.foldSceneConstants = true}});
                 variants.push_back({fmt::format("{} {}² trivial shader", mesh, size), floor, {}});
             }
         for (Variant& v : variants) {

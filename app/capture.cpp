@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
         Renderer renderer(*context);
         std::map<std::string, Material> materials;
         const LatentPrecision latents = precision == "float" ? LatentPrecision::Float : LatentPrecision::Half;
-        const ShaderOptions options{.specialise = !general};
+        const ShaderOptions options{.specialise = !general, .foldSceneConstants = !general};
 
         std::printf("%-28s %9s %10s %10s\n", "shot", "size", "first ms", "median ms");
         for (const Shot& shot : shots) {

@@ -7,6 +7,7 @@ layout(location = 3) in vec2 aUv;
 
 uniform mat4 uViewProjection;
 uniform vec2 uUvScale;
+uniform vec2 uUvOffset;  // reduced modulo the period on the CPU, so large offsets keep precision
 
 out vec3 vPosition;
 out vec3 vNormal;
@@ -17,6 +18,6 @@ void main() {
     vPosition = aPosition;
     vNormal = aNormal;
     vTangent = aTangent;
-    vUv = aUv * uUvScale;
+    vUv = aUv * uUvScale + uUvOffset;
     gl_Position = uViewProjection * vec4(aPosition, 1.0);
 }

@@ -36,7 +36,11 @@ void main() {
 #else
     vec2 uv = vUv;
     float level = footprintLevel(uv);  // before any branch: it takes derivatives
+#if PLANE_FRAME
+    Frame frame = Frame(vec3(1.0, 0.0, 0.0), vec3(0.0, 0.0, -1.0), vec3(0.0, 1.0, 0.0));
+#else
     Frame frame = tangentFrame(vNormal, vTangent);
+#endif
 #if ORTHOGRAPHIC
     vec3 toEye = -uCameraForward;
 #else
@@ -50,7 +54,16 @@ void main() {
     vec3 toLight = uLight;
     float irradianceScale = uLightIntensity;
 #endif
-    vec3 wi = toLocal(frame, toLight), wo = toLocal(frame, toEye);
+#ifdef CONST_WI
+    vec3 wi = CONST_WI;
+#else
+    vec3 wi = toLocal(frame, toLight);
+#endif
+#ifdef CONST_WO
+    vec3 wo = CONST_WO;
+#else
+    vec3 wo = toLocal(frame, toEye);
+#endif
     if (wi.z <= 0.0 || wo.z <= 0.0) {  // the surface faces away: M = 0 (NEUMIP.md §1)
         fragColor = vec4(0.0, 0.0, 0.0, 1.0);
         return;

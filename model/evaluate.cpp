@@ -1,6 +1,7 @@
 #include "model/evaluate.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "model/decoder.h"
 #include "model/guards.h"
@@ -12,7 +13,8 @@ namespace neumip {
 
 glm::vec3 evaluateAtLevel(const Material& m, glm::vec2 uv, float level, glm::vec3 wi, glm::vec3 wo,
                           const EvalOptions& options) {
-    if (!(wi.z > 0.0f) || !(wo.z > 0.0f)) return glm::vec3(0.0f);
+    if (!(wi.z > 0.0f) || !(wo.z > 0.0f)) return glm::vec3(0.0f);  // also false for NaN
+    if (!std::isfinite(uv.x) || !std::isfinite(uv.y) || std::isnan(level)) return glm::vec3(0.0f);
     glm::vec2 lookup = uv;
     if (options.offset && m.offset) {
         const float offsetLevel = std::clamp(level, 0.0f, float(m.offset->texture.levelCount() - 1));

@@ -126,6 +126,10 @@ double Renderer::draw(const Shot& shot, const ShaderOptions& options) {
         const glm::vec3 light = shot.light.type == Light::Type::Point ? shot.light.position : shot.light.direction;
         gl.UniformMatrix4fv(p.uniform("uViewProjection"), 1, GL_FALSE, glm::value_ptr(viewProjection));
         gl.Uniform2f(p.uniform("uUvScale"), shot.uvScale.x, shot.uvScale.y);
+        // M has period 1, so only the fraction of the offset matters; taking it in double keeps a
+        // 1e4-period offset from eating the float precision of uv and of its derivatives.
+        gl.Uniform2f(p.uniform("uUvOffset"), float(shot.uvOffset.x - std::floor(shot.uvOffset.x)),
+                     float(shot.uvOffset.y - std::floor(shot.uvOffset.y)));
         gl.Uniform3fv(p.uniform("uCameraPosition"), 1, glm::value_ptr(shot.camera.position));
         gl.Uniform3fv(p.uniform("uCameraForward"), 1, glm::value_ptr(forward));
         gl.Uniform3fv(p.uniform("uLight"), 1, glm::value_ptr(light));

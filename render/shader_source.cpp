@@ -87,6 +87,17 @@ ShaderSources generateShaders(const Material& m, const Shot& shot, const ShaderO
     define("HAS_OFFSET", hasOffset ? "1" : "0");
     define("OFFSET_ENABLED", general ? "uOffsetEnabled" : "true");
     define("SHADOW_ENABLED", general ? "uShadowEnabled" : (shot.shadow ? "true" : "false"));
+    // The plane's frame is the same everywhere (docs/conventions.md): x = +X, y = -Z, z = +Y.
+    const bool fold = options.specialise && options.foldSceneConstants && !flat && shot.mesh == "plane";
+    define("PLANE_FRAME", fold ? "1" : "0");
+    if (fold && shot.light.type == Light::Type::Directional) {
+        const glm::vec3 d = glm::normalize(shot.light.direction);
+        define("CONST_WI", vec3Literal({d.x, -d.z, d.y}));
+    }
+    if (fold && shot.camera.type == Camera::Type::Orthographic) {
+        const glm::vec3 d = -glm::normalize(shot.camera.target - shot.camera.position);
+        define("CONST_WO", vec3Literal({d.x, -d.z, d.y}));
+    }
     if (flat) {
         define("FLAT_LEVEL", glslFloat(std::clamp(shot.level, 0.0f, float(m.pyramid.levelCount() - 1))));
         define("FLAT_WI", vec3Literal(directionFromXy(shot.wi)));

@@ -13,6 +13,11 @@ struct ShaderOptions {
     // false: the general shader: every module compiled in and switched by uniforms (offset,
     // shadow factor), nothing folded. The images must equal the specialised ones.
     bool specialise = true;
+    // Also bake what the scene fixes per shot into the code: on the plane the frame, and with a
+    // directional light ωi, with an orthographic camera ωo, so the compiler folds their terms
+    // of the first layers. The shader then changes with the light, so interactive use (the
+    // viewer) leaves it off; captures, benchmarks and the report turn it on.
+    bool foldSceneConstants = false;
 };
 
 struct ShaderSources {

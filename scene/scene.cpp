@@ -138,7 +138,7 @@ json vecJson(glm::vec3 v) { return json::array({v.x, v.y, v.z}); }
 Shot parseShot(const json& o, const fs::path& baseDir, const std::string& where) {
     const Reader r{where};
     if (!o.is_object()) throw SceneError(where + ": a shot must be a JSON object");
-    r.onlyKeys(o, {"name", "material", "mode", "mesh", "width", "height", "uv_scale", "camera", "light", "exposure",
+    r.onlyKeys(o, {"name", "material", "mode", "mesh", "width", "height", "uv_scale", "uv_offset", "camera", "light", "exposure",
                    "offset", "shadow", "view", "latent_channel", "wi", "wo", "level", "background", "output", "frames"},
                "");
     Shot s;
@@ -164,6 +164,11 @@ Shot parseShot(const json& o, const fs::path& baseDir, const std::string& where)
         if (!(std::abs(s.uvScale.x) > 0.0f && std::abs(s.uvScale.y) > 0.0f) || std::abs(s.uvScale.x) > 1e5f ||
             std::abs(s.uvScale.y) > 1e5f)
             r.fail("uv_scale", "must be non-zero and at most 1e5 in magnitude");
+    }
+    if (o.contains("uv_offset")) {
+        const glm::vec2 offset = r.vec<2>(o["uv_offset"], "uv_offset");
+        if (std::abs(offset.x) > 1e7f || std::abs(offset.y) > 1e7f) r.fail("uv_offset", "must be at most 1e7 periods");
+        s.uvOffset = glm::dvec2(o["uv_offset"][0].get<double>(), o["uv_offset"][1].get<double>());
     }
     if (o.contains("camera")) s.camera = parseCamera(o["camera"], r);
     if (o.contains("light")) s.light = parseLight(o["light"], r);
@@ -223,7 +228,7 @@ std::vector<Shot> loadScene(const fs::path& file) {
 json Shot::toJson(const fs::path& relativeTo) const {
     auto rel = [&](const fs::path& p) { return fs::relative(p, relativeTo).generic_string(); };
     json j = {{"name", name}, {"material", rel(material)}, {"width", width}, {"height", height},
-              {"uv_scale", json::array({uvScale.x, uvScale.y})}, {"exposure", exposure}, {"offset", offset},
+              {"uv_scale", json::array({uvScale.x, uvScale.y})}, {"uv_offset", json::array({uvOffset.x, uvOffset.y})}, {"exposure", exposure}, {"offset", offset},
               {"shadow", shadow}, {"view", viewName(view)}, {"background", vecJson(background)}, {"frames", frames}};
     if (mode == ShotMode::Flat) {
         j["mode"] = "flat";

@@ -46,6 +46,7 @@ struct Shot {
     int width = 512;
     int height = 512;
     glm::vec2 uvScale{1.0f};
+    glm::dvec2 uvOffset{0.0};  // periods added after scaling (any size: only its fraction is used)
     Camera camera;
     Light light;
     float exposure = 0.0f;

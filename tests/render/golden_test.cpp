@@ -42,7 +42,7 @@ TEST_P(Golden, MatchesCommittedImages) {
         auto it = materials.find(shot.material.string());
         if (it == materials.end()) it = materials.emplace(shot.material.string(), loadMaterial(shot.material)).first;
         if (renderer.material() != &it->second) renderer.setMaterial(it->second);
-        renderer.draw(shot);
+        renderer.draw(shot, {.specialise = true, .foldSceneConstants = true});  // as neumip-capture does
         const Image rendered = toneMap(renderer.readback(), shot.exposure);
         ASSERT_TRUE(fs::exists(shot.output)) << shot.output << " is missing: run scripts/update-goldens.sh";
         const Image golden = readImage(shot.output);
