@@ -1,0 +1,95 @@
+// The trainer's forward pass equals the plain C++ evaluation of M (model/evaluate.h) on the same
+// weights (NEUMIP.md §7).
+#include <random>
+
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include "material/test_material.h"
+#include "model/evaluate.h"
+#include "scene/footprint.h"
+#include "train/model.h"
+
+namespace neumip::train {
+namespace {
+
+ModelOptions optionsOf(const Material& m) {
+    ModelOptions o;
+    o.resolution = m.pyramid.resolution;
+    o.levels = m.pyramid.levelCount();
+    o.channels = m.pyramid.channels;
+    o.offset = m.offset.has_value();
+    if (m.offset) {
+        o.offsetChannels = m.offset->texture.channels;
+        o.offsetLevels = m.offset->texture.levelCount();
+        o.minCos = m.offset->minCos;
+    }
+    o.hidden = m.decoder.layers.front().outputs;
+    o.layers = int(m.decoder.layers.size());
+    return o;
+}
+
+glm::vec3 hemisphere(std::mt19937& rng) {
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    const float z = 0.02f + 0.98f * unit(rng), phi = 6.2831853f * unit(rng), r = std::sqrt(1 - z * z);
+    return {r * std::cos(phi), r * std::sin(phi), z};
+}
+
+void compareAtRandomQueries(const Material& material) {
+    NeuMipModel model(optionsOf(material));
+    model.loadFrom(material);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    const int B = 4000, L = material.pyramid.levelCount();
+    std::vector<Query> queries(B);
+    QueryBatch q{torch::empty({B, 2}), torch::empty({B}), torch::empty({B, 2}), torch::empty({B, 3})};
+    for (int b = 0; b < B; ++b) {
+        Query& x = queries[b];
+        x.uv = {3 * unit(rng) - 1, 3 * unit(rng) - 1};  // outside one period too: GL_REPEAT
+        // log2(σ/σ0) from -1 to L + 0.5: clamped below level 0 and above level L - 1.
+        x.sigma = material.baseRadius * std::exp2(-1.0f + (L + 1.5f) * unit(rng));
+        x.wi = hemisphere(rng);
+        x.wo = hemisphere(rng);
+        q.uv[b][0] = x.uv.x, q.uv[b][1] = x.uv.y;
+        q.level[b] = pyramidLevel(x.sigma, material.baseRadius, L);
+        q.wi[b][0] = x.wi.x, q.wi[b][1] = x.wi.y;
+        q.wo[b][0] = x.wo.x, q.wo[b][1] = x.wo.y, q.wo[b][2] = x.wo.z;
+    }
+    torch::NoGradGuard guard;
+    auto rgb = model.forward(q).contiguous();
+    auto a = rgb.accessor<float, 2>();
+    int nonzero = 0;
+    for (int b = 0; b < B; ++b) {
+        const glm::vec3 e = evaluate(material, queries[b]);
+        for (int c = 0; c < 3; ++c) {
+            // 1e-5 relative: both sides run the same float formulas in different summation
+            // orders (a few ulps per stage). Near 0 the head's exp(x) - 1 keeps only the absolute
+            // rounding of exp near 1 (one ulp, 1.2e-7, on each side, times the shadow factor
+            // <= 1.1, so up to 2.6e-7): hence the scale is at least 0.03 (1e-5 * 0.03 = 3e-7).
+            EXPECT_NEAR(a[b][c], e[c], 1e-5f * std::max(std::abs(e[c]), 0.03f))
+                << "query " << b << " channel " << c << " level " << q.level[b].item<float>();
+            nonzero += e[c] > 0;
+        }
+    }
+    EXPECT_GT(nonzero, B / 2) << "the test material should light most queries";
+}
+
+TEST(TrainerForward, EqualsPlainEvaluationWithOffset) {
+    TestMaterialOptions o;
+    o.resolution = 64;
+    o.levels = 6;
+    o.offset = true;
+    compareAtRandomQueries(makeTestMaterial(o));
+}
+
+TEST(TrainerForward, EqualsPlainEvaluationWithoutOffset) {
+    TestMaterialOptions o;
+    o.resolution = 32;
+    o.levels = 4;
+    o.offset = false;
+    o.seed = 5;
+    compareAtRandomQueries(makeTestMaterial(o));
+}
+
+}  // namespace
+}  // namespace neumip::train

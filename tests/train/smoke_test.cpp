@@ -1,0 +1,115 @@
+// A short training run on the synthetic dataset: validation PSNR rises, the file carries its
+// provenance, Ctrl-C + --resume reproduces the uninterrupted run, NaN stops with a checkpoint.
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "material/material.h"
+#include "synthetic_dataset.h"
+#include "train/trainer.h"
+
+namespace neumip::train {
+namespace {
+
+std::filesystem::path scratch(const char* name) {
+    auto dir = std::filesystem::temp_directory_path() / "neumip-train-tests" / name;
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    return dir;
+}
+
+double mean(const std::vector<double>& x) {
+    double s = 0;
+    for (double v : x) s += v;
+    return s / double(x.size());
+}
+
+TrainOptions smokeOptions(const std::filesystem::path& dir) {
+    TrainOptions o;
+    o.dataset = test::writeSyntheticDataset(dir / "dataset");
+    o.out = dir / "synthetic.neumip";
+    o.model.levels = 4;
+    o.model.offsetLevels = 4;
+    o.iterations = 400;
+    o.batch = 4096;
+    o.quiet = true;
+    o.validationSamplesPerLevel = 2048;
+    return o;
+}
+
+TEST(TrainerSmoke, ValidationPsnrRises) {
+    const auto dir = scratch("smoke");
+    const TrainOptions o = smokeOptions(dir);
+    const TrainResult r = train(o);
+    ASSERT_EQ(r.stop, StopReason::Completed);
+    EXPECT_EQ(r.steps, 400);
+    ASSERT_EQ(r.finalPsnr.size(), 4u);
+    // The random initial model is ~10 dB; 400 steps reach ~30 dB here (docs/training.md). A
+    // rise of 12 dB is a 16x smaller error: a broken gradient, lookup or target cannot get it.
+    EXPECT_GE(mean(r.finalPsnr) - mean(r.initialPsnr), 12.0);
+    for (double p : r.finalPsnr) EXPECT_GT(p, 20.0) << "every level must be learned";
+
+    const Material m = loadMaterial(o.out);
+    EXPECT_EQ(m.name, "synthetic");
+    ASSERT_TRUE(m.training.is_object());
+    EXPECT_EQ(m.training["source"], "sources/synthetic.json");
+    EXPECT_EQ(m.training["iterations"], 400);
+    ASSERT_EQ(m.training["validation"]["psnr_db"].size(), 4u);
+    EXPECT_NEAR(m.training["validation"]["psnr_db"][0].get<double>(), r.finalPsnr[0], 1e-9);
+    std::ifstream csv(o.out.string() + ".csv");
+    std::string header;
+    std::getline(csv, header);
+    EXPECT_EQ(header.rfind("step,seconds,samples,loss", 0), 0u);
+    int rows = 0;
+    for (std::string line; std::getline(csv, line);) ++rows;
+    EXPECT_GE(rows, 2) << "the initial and the final validation at least";
+}
+
+TEST(TrainerSmoke, InterruptAndResumeReproduceTheUninterruptedRun) {
+    const auto dir = scratch("resume");
+    TrainOptions o = smokeOptions(dir);
+    o.iterations = 150;  // the curriculum freeze (step 50) falls before the interruption
+    const TrainResult whole = train(o);
+    ASSERT_EQ(whole.stop, StopReason::Completed);
+    const Material a = loadMaterial(o.out);
+
+    o.out = dir / "resumed.neumip";
+    o.interruptAtStep = 80;
+    const TrainResult first = train(o);
+    ASSERT_EQ(first.stop, StopReason::Interrupted);
+    EXPECT_EQ(first.steps, 80);
+    EXPECT_NE(first.message.find("--resume"), std::string::npos) << first.message;
+    EXPECT_FALSE(std::filesystem::exists(o.out / "material.json")) << "an interrupted run exports nothing";
+    o.interruptAtStep = -1;
+    o.resume = true;
+    const TrainResult second = train(o);
+    ASSERT_EQ(second.stop, StopReason::Completed);
+    const Material b = loadMaterial(o.out);
+    // Same batches (seeded per step), same Adam state, one thread: the same float operations.
+    EXPECT_EQ(a.pyramid.levels[0].texels, b.pyramid.levels[0].texels);
+    EXPECT_EQ(a.offset->texture.levels[0].texels, b.offset->texture.levels[0].texels);
+    EXPECT_EQ(a.decoder.layers[0].weight, b.decoder.layers[0].weight);
+}
+
+TEST(TrainerSmoke, NonFiniteLossStopsAndKeepsTheLastGoodCheckpoint) {
+    const auto dir = scratch("nan");
+    TrainOptions o = smokeOptions(dir);
+    o.iterations = 60;
+    o.checkpointEverySeconds = 0;  // a checkpoint after every good step
+    o.nonFiniteAtStep = 30;
+    const TrainResult r = train(o);
+    ASSERT_EQ(r.stop, StopReason::NonFinite);
+    EXPECT_EQ(r.steps, 30);
+    EXPECT_NE(r.message.find("step 30"), std::string::npos) << r.message;
+    EXPECT_NE(r.message.find(o.out.string() + ".ckpt"), std::string::npos) << r.message;
+    EXPECT_FALSE(std::filesystem::exists(o.out / "material.json"));
+    o.nonFiniteAtStep = -1;
+    o.resume = true;
+    const TrainResult resumed = train(o);
+    EXPECT_EQ(resumed.stop, StopReason::Completed);
+    EXPECT_EQ(resumed.steps, 60);
+}
+
+}  // namespace
+}  // namespace neumip::train

@@ -1,0 +1,28 @@
+#pragma once
+// A tiny dataset with known structure for the trainer's tests: a Lambertian bump field whose
+// albedo is seen through a parallax shift (depth d under the top plane), so both the pyramid and
+// the offset have something to learn. Written in the format of docs/dataset-format.md.
+#include <cstdint>
+#include <filesystem>
+
+#include <glm/glm.hpp>
+
+namespace neumip::test {
+
+struct SyntheticDatasetOptions {
+    int resolution = 32;
+    int trainPairs = 48;
+    int validationPairs = 8;
+    float baseRadius = 0.5f;
+    uint32_t seed = 7;
+};
+
+// M(u, σ0, ωi, ωo) of the synthetic material: albedo(u_s) · max(0, n(u_s) · ωi) with
+// u_s = u + d · ωo.xy / ωo.z (d < 0: the albedo lies below the top plane).
+glm::vec3 syntheticRadiance(glm::vec2 uv, glm::vec3 wi, glm::vec3 wo);
+
+// Writes DIR/dataset.json and DIR/images/*.exr; returns DIR.
+std::filesystem::path writeSyntheticDataset(const std::filesystem::path& folder,
+                                            const SyntheticDatasetOptions& options = {});
+
+}  // namespace neumip::test

@@ -1,0 +1,59 @@
+#pragma once
+// Training queries and their targets, drawn from the level targets of a dataset.
+#include <cstdint>
+#include <random>
+
+#include <torch/torch.h>
+
+#include "train/dataset.h"
+#include "train/model.h"
+
+namespace neumip::train {
+
+inline uint64_t splitmix64(uint64_t x) {
+    x += 0x9e3779b97f4a7c15ull;
+    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+    x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+    return x ^ (x >> 31);
+}
+
+// Queries and targets in preallocated tensors, refilled in place (fresh allocations are slow here).
+struct Batch {
+    QueryBatch q;
+    torch::Tensor target;
+    explicit Batch(int64_t n)
+        : q{torch::empty({n, 2}), torch::empty({n}), torch::empty({n, 2}), torch::empty({n, 3})},
+          target(torch::empty({n, 3})) {}
+    int64_t size() const { return target.size(0); }
+    void set(int64_t b, int row, int column, int level, const LevelTargets& t, int pair) {
+        const int R = t.resolution;
+        float* uv = q.uv.data_ptr<float>() + 2 * b;
+        uv[0] = (float(column) + 0.5f) / float(R);
+        uv[1] = 1.0f - (float(row) + 0.5f) / float(R);  // file rows are top first (docs/conventions.md)
+        q.level.data_ptr<float>()[b] = float(level);      // pyramidLevel(σ0 · 2^s) = s
+        const glm::vec3 wi = t.wi[pair], wo = t.wo[pair];
+        float* pwi = q.wi.data_ptr<float>() + 2 * b;
+        pwi[0] = wi.x, pwi[1] = wi.y;
+        float* pwo = q.wo.data_ptr<float>() + 3 * b;
+        pwo[0] = wo.x, pwo[1] = wo.y, pwo[2] = wo.z;
+        const float* rgb = t.at(pair, level, row, column);
+        float* out = target.data_ptr<float>() + 3 * b;
+        out[0] = rgb[0], out[1] = rgb[1], out[2] = rgb[2];
+    }
+};
+
+// The batch of step `step`: pair, level (uniform over all L), pixel, from a stream seeded by
+// (seed, step), so a resumed run draws what the uninterrupted one would have.
+inline void drawBatch(Batch& batch, const LevelTargets& t, uint64_t seed, int64_t step) {
+    std::mt19937_64 rng(splitmix64(seed ^ splitmix64(uint64_t(step))));
+    const int P = t.pairCount(), L = t.levels, R = t.resolution;
+    for (int64_t b = 0; b < batch.size(); ++b) {
+        const uint64_t x = rng();
+        const int pair = int((x >> 32) % uint64_t(P));
+        const int level = int((x & 0xffff) % uint64_t(L));
+        const uint64_t y = rng();
+        batch.set(b, int((y >> 32) % uint64_t(R)), int((y & 0xffffffff) % uint64_t(R)), level, t, pair);
+    }
+}
+
+}  // namespace neumip::train

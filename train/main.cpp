@@ -1,0 +1,103 @@
+// neumip-train: fits a NeuMIP material to a reference dataset (docs/training.md).
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "train/bench.h"
+#include "train/trainer.h"
+
+int main(int argc, char** argv) {
+    using namespace neumip::train;
+    TrainOptions o;
+    CLI::App app{"Trains a NeuMIP neural material (latent pyramid, neural offset, decoder) on a dataset written "
+                 "by `neumip-reference dataset`, and writes it as a NAME.neumip folder."};
+    std::string dataset, out, loss = "l1";
+    bool noOffset = false, bench = false, benchPlainMalloc = false;
+    int benchSteps = 10;
+    std::optional<int> resolution;
+    std::optional<float> baseRadius;
+    app.add_option("dataset", dataset, "dataset folder (dataset.json + images/)");
+    app.add_option("--out,-o", out, "output material folder, e.g. materials/wool.neumip");
+    app.add_option("--name", o.name, "material name (default: the dataset's)");
+    app.add_option("--description", o.description, "material description");
+    app.add_option("--resolution", resolution, "expected dataset resolution R (checked)");
+    app.add_option("--base-radius", baseRadius, "expected dataset sigma0 in texels (checked)");
+    app.add_option("--levels", o.model.levels, "pyramid levels L")->capture_default_str()->check(CLI::Range(1, 16));
+    app.add_option("--channels", o.model.channels, "latent channels c")->capture_default_str()->check(CLI::Range(1, 64));
+    app.add_flag("--no-offset", noOffset, "no neural offset module (the baseline neural MBTF)");
+    app.add_option("--offset-channels", o.model.offsetChannels, "offset texture channels")
+        ->capture_default_str()->check(CLI::Range(1, 64));
+    app.add_option("--offset-levels", o.model.offsetLevels, "offset texture levels (clamped to L)")
+        ->capture_default_str()->check(CLI::Range(1, 16));
+    app.add_option("--hidden", o.model.hidden, "hidden layer width of both networks")
+        ->capture_default_str()->check(CLI::Range(1, 1024));
+    app.add_option("--layers", o.model.layers, "linear layers per network")->capture_default_str()->check(CLI::Range(1, 16));
+    app.add_option("--iterations", o.iterations, "training steps")->capture_default_str()->check(CLI::PositiveNumber);
+    app.add_option("--batch", o.batch, "queries per step")->capture_default_str()->check(CLI::Range(1, 1 << 22));
+    app.add_option("--lr", o.learningRate, "Adam learning rate")->capture_default_str()->check(CLI::PositiveNumber);
+    app.add_option("--final-lr", o.finalLearningRate, "learning rate at the last step")
+        ->capture_default_str()->check(CLI::PositiveNumber);
+    app.add_option("--decay-fraction", o.decayFraction, "last fraction of the run with exponential lr decay")
+        ->capture_default_str()->check(CLI::Range(0.0, 1.0));
+    app.add_option("--loss", loss, "l1 or mse+l1 (MSE + 0.1 L1)")->capture_default_str()
+        ->check(CLI::IsMember({"l1", "mse+l1"}));
+    app.add_option("--seed", o.seed, "seed of the initialisation and of the query stream")->capture_default_str();
+    app.add_option("--threads", o.threads, "threads (torch and OpenBLAS)")->capture_default_str()->check(CLI::Range(1, 64));
+    app.add_option("--blur-start", o.blurStart, "curriculum: offset texture blur sigma at step 0 (texels)")
+        ->capture_default_str();
+    app.add_option("--blur-end", o.blurEnd, "curriculum: blur sigma when the offset texture is frozen")
+        ->capture_default_str();
+    app.add_option("--curriculum-fraction", o.curriculumFraction, "fraction of the run before the freeze")
+        ->capture_default_str()->check(CLI::Range(0.0, 1.0));
+    app.add_option("--max-minutes", o.maxMinutes, "stop and export after this much training time (0: no limit)")
+        ->capture_default_str();
+    app.add_option("--validate-every", o.validateEverySeconds, "seconds between validations (CSV rows)")
+        ->capture_default_str();
+    app.add_option("--checkpoint-every", o.checkpointEverySeconds, "seconds between checkpoints")->capture_default_str();
+    app.add_option("--checkpoint", o.checkpoint, "checkpoint file (default: OUT.ckpt)");
+    app.add_option("--log", o.log, "CSV log (default: OUT.csv)");
+    app.add_flag("--resume", o.resume, "continue from the checkpoint");
+    app.add_flag("--quiet", o.quiet, "no progress output");
+    app.add_flag("--bench", bench, "print training samples/s on synthetic data and exit");
+    app.add_option("--bench-steps", benchSteps, "timed steps per benchmark phase")->capture_default_str();
+    app.add_flag("--bench-plain-malloc", benchPlainMalloc, "benchmark without keeping freed memory in the heap");
+    CLI11_PARSE(app, argc, argv);
+
+    o.model.offset = !noOffset;
+    o.loss = loss == "l1" ? Loss::L1 : Loss::MseL1;
+    o.requiredResolution = resolution;
+    o.requiredBaseRadius = baseRadius;
+    for (int k = 0; k < argc; ++k) o.commandLine += (k ? " " : "") + std::string(argv[k]);
+    try {
+        if (bench) {
+            if (resolution) o.model.resolution = *resolution;
+            runBenchmark(o, benchSteps, !benchPlainMalloc);
+            return 0;
+        }
+        if (dataset.empty() || out.empty()) {
+            std::fprintf(stderr, "neumip-train: DATASET and --out are required (see --help)\n");
+            return 2;
+        }
+        o.dataset = dataset;
+        o.out = out;
+        const TrainResult r = train(o);
+        if (r.stop == StopReason::NonFinite) {
+            std::fprintf(stderr, "neumip-train: %s\n", r.message.c_str());
+            return 3;
+        }
+        if (r.stop == StopReason::Interrupted) {
+            std::fprintf(stderr, "neumip-train: %s\n", r.message.c_str());
+            return 130;
+        }
+        std::string levels;
+        for (size_t s = 0; s < r.finalPsnr.size(); ++s) levels += fmt::format(" L{} {:.2f}", s, r.finalPsnr[s]);
+        std::printf("%s: %s after %lld steps, %.1f s of training; validation PSNR (dB):%s\n", out.c_str(),
+                    stopReasonName(r.stop), (long long)r.steps, r.trainingSeconds, levels.c_str());
+        return 0;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "neumip-train: %s\n", e.what());
+        return 1;
+    }
+}

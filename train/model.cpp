@@ -1,0 +1,234 @@
+#include "train/model.h"
+#include "train/texture_lookup.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace neumip::train {
+namespace {
+
+// kMaxLogRadiance of docs/conventions.md ("Numeric guards"): exp(min(x, 20)).
+constexpr double kMaxLogRadiance = 20.0;
+
+torch::nn::Sequential mlp(int inputs, int hidden, int layers, int outputs) {
+    torch::nn::Sequential net;
+    int width = inputs;
+    for (int k = 0; k < layers; ++k) {
+        const bool last = k == layers - 1;
+        net->push_back(torch::nn::Linear(width, last ? outputs : hidden));
+        if (!last) net->push_back(torch::nn::ReLU());
+        width = hidden;
+    }
+    return net;
+}
+
+std::vector<torch::nn::Linear> linears(torch::nn::Sequential& net) {
+    std::vector<torch::nn::Linear> out;
+    for (auto& m : net->children())
+        if (auto l = std::dynamic_pointer_cast<torch::nn::LinearImpl>(m)) out.emplace_back(l);
+    return out;
+}
+
+Mlp exportMlp(torch::nn::Sequential& net) {
+    Mlp m;
+    for (auto& l : linears(net)) {
+        DenseLayer d;
+        d.inputs = int(l->weight.size(1));
+        d.outputs = int(l->weight.size(0));
+        auto w = l->weight.detach().contiguous();
+        auto b = l->bias.detach().contiguous();
+        d.weight.assign(w.data_ptr<float>(), w.data_ptr<float>() + w.numel());
+        d.bias.assign(b.data_ptr<float>(), b.data_ptr<float>() + b.numel());
+        m.layers.push_back(std::move(d));
+    }
+    return m;
+}
+
+void importMlp(torch::nn::Sequential& net, const Mlp& m, const char* what) {
+    auto ls = linears(net);
+    if (ls.size() != m.layers.size())
+        throw std::runtime_error(fmt::format("{}: {} layers, the model has {}", what, m.layers.size(), ls.size()));
+    torch::NoGradGuard guard;
+    for (size_t k = 0; k < ls.size(); ++k) {
+        const DenseLayer& d = m.layers[k];
+        if (d.outputs != ls[k]->weight.size(0) || d.inputs != ls[k]->weight.size(1))
+            throw std::runtime_error(fmt::format("{}: layer {} is {}x{}, the model's is {}x{}", what, k, d.outputs,
+                                                 d.inputs, ls[k]->weight.size(0), ls[k]->weight.size(1)));
+        ls[k]->weight.copy_(torch::from_blob(const_cast<float*>(d.weight.data()), {d.outputs, d.inputs}));
+        ls[k]->bias.copy_(torch::from_blob(const_cast<float*>(d.bias.data()), {d.outputs}));
+    }
+}
+
+Texture exportTexture(const torch::Tensor& t, int size) {
+    Texture out;
+    out.size = size;
+    out.channels = int(t.size(1));
+    auto c = t.detach().contiguous();
+    out.texels.assign(c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
+    return out;
+}
+
+void importTexture(torch::Tensor& t, const Texture& in, const char* what) {
+    if (int64_t(in.size) * in.size != t.size(0) || in.channels != t.size(1))
+        throw std::runtime_error(fmt::format("{}: texture {}x{}x{} does not match the model", what, in.size, in.size,
+                                             in.channels));
+    torch::NoGradGuard guard;
+    t.copy_(torch::from_blob(const_cast<float*>(in.texels.data()), {t.size(0), t.size(1)}));
+}
+
+// Circulant matrix of the periodic Gaussian on n texels, folded onto one period like
+// imaging/periodic_blur (kernel truncated at 4σ).
+torch::Tensor circulantGaussian(int n, double sigma) {
+    std::vector<double> w(n, 0.0);
+    const int radius = int(std::ceil(4.0 * sigma));
+    double total = 0.0;
+    for (int d = -radius; d <= radius; ++d) {
+        const double g = std::exp(-0.5 * d * d / (sigma * sigma));
+        w[((d % n) + n) % n] += g;
+        total += g;
+    }
+    auto k = torch::empty({n, n});
+    auto a = k.accessor<float, 2>();
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) a[i][j] = float(w[((j - i) % n + n) % n] / total);
+    return k;
+}
+
+}  // namespace
+
+torch::Tensor periodicBlur(const torch::Tensor& texture, int size, double sigma) {
+    if (sigma <= 0.0) return texture;
+    const int64_t c = texture.size(1);
+    const auto k = circulantGaussian(size, sigma);
+    // Rows (v) first: [N_j, N_i * c]; then columns (u) with the axes swapped.
+    auto t = torch::matmul(k, texture.view({size, size * c}));
+    t = t.view({size, size, c}).transpose(0, 1).reshape({size, size * c});
+    t = torch::matmul(k, t);
+    return t.view({size, size, c}).transpose(0, 1).reshape({size * size, c});
+}
+
+torch::Tensor yuvExpShadow(const torch::Tensor& y) {
+    // A: YUV -> RGB, NEUMIP.md §5 (rows R, G, B; columns Y, U, V).
+    static const auto A = torch::tensor({1.0f, 0.0f, 1.13983f, 1.0f, -0.39465f, -0.58060f, 1.0f, 2.03211f, 0.0f})
+                              .view({3, 3});
+    auto logRgb = torch::matmul(y.slice(1, 0, 3), A.t());
+    auto shadow = 0.1 + torch::sigmoid(y.slice(1, 3, 6));
+    return torch::relu((torch::exp(torch::clamp_max(logRgb, kMaxLogRadiance)) - 1.0) * shadow);
+}
+
+NeuMipModel::NeuMipModel(const ModelOptions& options, uint64_t seed, double initStddev) : options_(options) {
+    torch::manual_seed(seed);
+    const int R = options.resolution;
+    for (int s = 0; s < options.levels; ++s) {
+        const int n = R >> s;
+        if (n < 1) throw std::runtime_error(fmt::format("{} levels do not fit a resolution of {}", options.levels, R));
+        pyramid_.push_back(register_parameter(fmt::format("pyramid{}", s),
+                                              torch::randn({int64_t(n) * n, options.channels}) * initStddev));
+    }
+    if (options.offset) {
+        options_.offsetLevels = std::clamp(options.offsetLevels, 1, options.levels);
+        offsetTexture_ = register_parameter("offset_texture", torch::zeros({int64_t(R) * R, options.offsetChannels}));
+        offsetNetwork_ = register_module(
+            "offset_network", mlp(options.offsetChannels + 2, options.hidden, options.layers, 1));
+    }
+    decoder_ = register_module("decoder", mlp(options.channels + 4, options.hidden, options.layers, 6));
+}
+
+std::vector<torch::Tensor> NeuMipModel::offsetLevels() {
+    if (!storedOffsetLevels_.empty()) return storedOffsetLevels_;
+    std::vector<torch::Tensor> out;
+    const int R = options_.resolution;
+    const int64_t c = options_.offsetChannels;
+    auto t = frozen_ ? offsetTexture_ : periodicBlur(offsetTexture_, R, offsetBlurSigma);
+    out.push_back(t);
+    for (int s = 1; s < options_.offsetLevels; ++s) {
+        const int n = R >> (s - 1);
+        // [n*n, c] -> [1, c, n, n] -> 2x2 box -> back; rows stay v-up.
+        auto img = out.back().view({1, n, n, c}).permute({0, 3, 1, 2});
+        auto down = torch::avg_pool2d(img, 2);
+        out.push_back(down.permute({0, 2, 3, 1}).reshape({int64_t(n / 2) * (n / 2), c}));
+    }
+    return out;
+}
+
+void NeuMipModel::freezeOffsetTexture() {
+    if (!options_.offset || frozen_) return;
+    {
+        torch::NoGradGuard guard;
+        offsetTexture_.copy_(periodicBlur(offsetTexture_, options_.resolution, offsetBlurSigma));
+    }
+    setOffsetFrozen(true);
+}
+
+void NeuMipModel::setOffsetFrozen(bool frozen) {
+    frozen_ = frozen;
+    if (!options_.offset) return;
+    offsetTexture_.set_requires_grad(!frozen);
+    // Adam updates every tensor with a grad, even a zero one (momentum): drop it.
+    if (frozen) offsetTexture_.mutable_grad() = torch::Tensor();
+}
+
+torch::Tensor NeuMipModel::forward(const QueryBatch& q) {
+    torch::Tensor uv = q.uv;
+    auto woxy = q.wo.slice(1, 0, 2);
+    if (options_.offset) {
+        auto offLevel = torch::clamp_max(q.level, float(options_.offsetLevels - 1)).contiguous();
+        auto tOff = trilinearLookup(offsetLevels(), q.uv, offLevel);
+        auto r = offsetNetwork_->forward(torch::cat({tOff, woxy}, 1));
+        auto cosine = torch::clamp_min(q.wo.slice(1, 2, 3), options_.minCos);
+        uv = (q.uv + r * woxy / cosine).contiguous();
+    }
+    auto v = trilinearLookup(pyramid_, uv, q.level);
+    auto y = decoder_->forward(torch::cat({q.wi, woxy, v}, 1));
+    return yuvExpShadow(y);
+}
+
+Material NeuMipModel::toMaterial(const std::string& name, float baseRadius) {
+    Material m;
+    m.name = name;
+    m.baseRadius = baseRadius;
+    m.pyramid.resolution = options_.resolution;
+    m.pyramid.channels = options_.channels;
+    for (size_t s = 0; s < pyramid_.size(); ++s)
+        m.pyramid.levels.push_back(exportTexture(pyramid_[s], options_.resolution >> s));
+    if (options_.offset) {
+        OffsetModule off;
+        torch::NoGradGuard guard;
+        off.texture = buildMipChain(exportTexture(offsetLevels()[0], options_.resolution), options_.offsetLevels);
+        off.minCos = options_.minCos;
+        off.network = exportMlp(offsetNetwork_);
+        m.offset = std::move(off);
+    }
+    m.decoder = exportMlp(decoder_);
+    m.head = Head::YuvExpShadow;
+    return m;
+}
+
+void NeuMipModel::loadFrom(const Material& material) {
+    if (material.pyramid.levelCount() != options_.levels || material.pyramid.resolution != options_.resolution)
+        throw std::runtime_error("material pyramid does not match the model's levels or resolution");
+    for (int s = 0; s < options_.levels; ++s) importTexture(pyramid_[s], material.pyramid.levels[s], "pyramid");
+    if (material.offset.has_value() != options_.offset)
+        throw std::runtime_error("material and model disagree on the offset module");
+    if (options_.offset) {
+        if (material.offset->texture.levelCount() != options_.offsetLevels)
+            throw std::runtime_error("material offset texture has a different level count");
+        importTexture(offsetTexture_, material.offset->texture.levels[0], "offset");
+        storedOffsetLevels_.clear();
+        for (int s = 0; s < options_.offsetLevels; ++s) {
+            const int n = options_.resolution >> s;
+            auto t = torch::empty({int64_t(n) * n, options_.offsetChannels});
+            importTexture(t, material.offset->texture.levels[s], "offset");
+            storedOffsetLevels_.push_back(t);
+        }
+        importMlp(offsetNetwork_, material.offset->network, "offset network");
+        options_.minCos = material.offset->minCos;
+        setOffsetFrozen(true);  // the material's texture is final: no curriculum blur
+    }
+    importMlp(decoder_, material.decoder, "decoder");
+    if (material.head != Head::YuvExpShadow) throw std::runtime_error("only the yuv_exp_shadow head is trained");
+}
+
+}  // namespace neumip::train

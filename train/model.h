@@ -1,0 +1,65 @@
+#pragma once
+// The NeuMIP model as torch parameters (NEUMIP.md §3-5): latent pyramid (each level its own
+// tensor), optional neural offset (texture T_off level 0 + network F_off) and decoder F with the
+// yuv_exp_shadow head. Converts to and from neumip::Material for export and for tests.
+#include <torch/torch.h>
+
+#include "material/material.h"
+#include "train/options.h"
+
+namespace neumip::train {
+
+// A batch of queries: uv [B, 2] (un-offset, periods), level [B] = pyramidLevel(σ, σ0, L),
+// wi [B, 2] and wo [B, 3] (wo.z is needed by H).
+struct QueryBatch {
+    torch::Tensor uv, level, wi, wo;
+};
+
+class NeuMipModel : public torch::nn::Module {
+public:
+    explicit NeuMipModel(const ModelOptions& options, uint64_t seed = 1, double initStddev = 0.1);
+
+    // Linear RGB [B, 3]. Queries with wi.z <= 0 or wo.z <= 0 are not expected here (the trainer
+    // never draws them; evaluate() returns 0 for them).
+    torch::Tensor forward(const QueryBatch& q);
+
+    // The offset texture as the networks see it: level 0 (blurred by the curriculum while
+    // offsetBlurSigma > 0), coarser levels 2x2 box averages, L_off levels in all.
+    std::vector<torch::Tensor> offsetLevels();
+
+    // Curriculum: σ in level-0 texels of the periodic Gaussian applied to T_off level 0 (0 = none).
+    double offsetBlurSigma = 0.0;
+    // Bakes the current blur into T_off and stops training it.
+    void freezeOffsetTexture();
+    bool offsetFrozen() const { return frozen_; }
+    void setOffsetFrozen(bool frozen);
+
+    const ModelOptions& options() const { return options_; }
+    std::vector<torch::Tensor>& pyramid() { return pyramid_; }
+    torch::Tensor& offsetTexture() { return offsetTexture_; }
+    torch::nn::Sequential& offsetNetwork() { return offsetNetwork_; }
+    torch::nn::Sequential& decoder() { return decoder_; }
+
+    // Export: material with the given name and σ0; T_off levels 1+ by buildMipChain.
+    Material toMaterial(const std::string& name, float baseRadius);
+    // Copies weights and latents from a material of the same shape (throws otherwise). The
+    // material's offset levels are used as stored (the model stops deriving them), so the
+    // forward pass is that of the material exactly.
+    void loadFrom(const Material& material);
+
+private:
+    ModelOptions options_;
+    std::vector<torch::Tensor> pyramid_;  // level s: [N_s * N_s, c], texel-major, rows v-up
+    torch::Tensor offsetTexture_;         // [R * R, c_off] level 0
+    torch::nn::Sequential offsetNetwork_{nullptr}, decoder_{nullptr};
+    bool frozen_ = false;
+    std::vector<torch::Tensor> storedOffsetLevels_;  // set by loadFrom
+};
+
+// Periodic Gaussian blur of a texel-major [N * N, c] texture (σ in texels), differentiable.
+torch::Tensor periodicBlur(const torch::Tensor& texture, int size, double sigma);
+
+// The yuv_exp_shadow head of NEUMIP.md §5 with the boundedExp guard of docs/conventions.md.
+torch::Tensor yuvExpShadow(const torch::Tensor& y);
+
+}  // namespace neumip::train

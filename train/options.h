@@ -1,0 +1,63 @@
+#pragma once
+// Everything a training run is configured by: model sizes, the optimisation and the run's files.
+// The defaults are the shipped configuration (docs/training.md).
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace neumip::train {
+
+enum class Loss { L1, MseL1 };  // L1, or MSE + 0.1 L1 (better for specular highlights)
+const char* lossName(Loss loss);
+
+struct ModelOptions {
+    int resolution = 256;    // R: level-0 texels per period (must equal the dataset's)
+    int levels = 8;          // L pyramid levels
+    int channels = 7;        // c latent channels
+    bool offset = true;      // false: the baseline neural MBTF without the offset module
+    int offsetChannels = 7;  // c_off
+    int offsetLevels = 8;    // L_off (clamped to L)
+    int hidden = 25;         // width of the hidden layers of both networks
+    int layers = 4;          // linear layers per network (ReLU between them)
+    float minCos = 0.6f;     // the 0.6 of H (NEUMIP.md §4)
+};
+
+struct TrainOptions {
+    std::filesystem::path dataset;
+    std::filesystem::path out;          // NAME.neumip folder
+    std::string name;                   // material name; default: the dataset's
+    std::string description;
+    ModelOptions model;
+    std::optional<int> requiredResolution;   // --resolution given: must equal the dataset's
+    std::optional<float> requiredBaseRadius; // --base-radius given: must equal the dataset's
+    int64_t iterations = 6000;
+    int batch = 1 << 14;
+    double learningRate = 3e-3;
+    double finalLearningRate = 3e-4;  // exponential decay over the last `decayFraction` of the run
+    double decayFraction = 0.3;
+    Loss loss = Loss::L1;
+    uint64_t seed = 1;
+    int threads = 1;
+    // Curriculum (NEUMIP paper): the offset texture is seen through a periodic Gaussian blur whose
+    // σ (level-0 texels) decays exponentially from blurStart to blurEnd over the first
+    // curriculumFraction of the run; then the blur is baked in and the offset texture frozen.
+    double blurStart = 8.0;
+    double blurEnd = 1.0;
+    double curriculumFraction = 1.0 / 3.0;
+    double initStddev = 0.1;          // pyramid latents ~ N(0, initStddev²); offset texture zeros
+    double maxMinutes = 0;            // > 0: stop (and export) when training time reaches this
+    double validateEverySeconds = 15;
+    double checkpointEverySeconds = 60;
+    int validationSamplesPerLevel = 8192;  // the fixed held-out subset watched during training
+    std::filesystem::path checkpoint;  // default: OUT.ckpt beside the output folder
+    std::filesystem::path log;         // CSV; default: OUT.csv beside the output folder
+    bool resume = false;
+    bool quiet = false;                // no progress bar (tests)
+    std::string commandLine;           // recorded in the provenance
+    // Test hooks: act as if Ctrl-C came after this step / as if the loss were NaN at this step.
+    int64_t interruptAtStep = -1;
+    int64_t nonFiniteAtStep = -1;
+};
+
+}  // namespace neumip::train

@@ -1,0 +1,386 @@
+#include "train/trainer.h"
+
+#include <dlfcn.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <fstream>
+#include <random>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <torch/torch.h>
+
+#include "material/material.h"
+#include "train/batch.h"
+#include "train/checkpoint.h"
+#include "train/dataset.h"
+#include "train/model.h"
+#include "train/progress.h"
+#include "train/threads.h"
+
+namespace neumip::train {
+namespace {
+
+std::atomic<bool> stopRequested{false};
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+double psnrOf(double mse) { return mse > 0 ? 10.0 * std::log10(1.0 / mse) : 99.0; }
+
+torch::Tensor lossOf(const torch::Tensor& prediction, const torch::Tensor& target, Loss loss) {
+    auto d = prediction - target;
+    if (loss == Loss::L1) return d.abs().mean();
+    return d.square().mean() + 0.1 * d.abs().mean();
+}
+
+// Sum of squared errors per level, over `batch` (all at one level when level >= 0).
+void accumulateErrors(NeuMipModel& model, const Batch& batch, std::vector<double>& sse, std::vector<double>& count) {
+    torch::NoGradGuard guard;
+    auto e = (model.forward(batch.q) - batch.target).square().sum(1).contiguous();
+    const float* pe = e.data_ptr<float>();
+    const float* pl = batch.q.level.data_ptr<float>();
+    for (int64_t b = 0; b < batch.size(); ++b) {
+        const int s = int(pl[b]);
+        sse[s] += pe[b];
+        count[s] += 3;
+    }
+}
+
+std::vector<double> psnrPerLevel(const std::vector<double>& sse, const std::vector<double>& count,
+                                 std::vector<double>* mse = nullptr) {
+    std::vector<double> out;
+    for (size_t s = 0; s < sse.size(); ++s) {
+        const double m = sse[s] / std::max(1.0, count[s]);
+        if (mse) mse->push_back(m);
+        out.push_back(psnrOf(m));
+    }
+    return out;
+}
+
+// A fixed, seeded subset of held-out samples, the same levels mix for each level, watched during
+// training (the full held-out set is measured at the end).
+struct WatchedSet {
+    std::vector<Batch> chunks;
+};
+
+WatchedSet makeWatchedSet(const LevelTargets& v, int perLevel, uint64_t seed) {
+    WatchedSet w;
+    std::mt19937_64 rng(splitmix64(seed ^ 0x76616c6964ull));
+    const int64_t total = int64_t(perLevel) * v.levels, chunk = 1 << 16;
+    for (int64_t start = 0; start < total; start += chunk) {
+        Batch b(std::min(chunk, total - start));
+        for (int64_t k = 0; k < b.size(); ++k) {
+            const int level = int((start + k) / perLevel);
+            const int pair = int(rng() % uint64_t(v.pairCount()));
+            b.set(k, int(rng() % uint64_t(v.resolution)), int(rng() % uint64_t(v.resolution)), level, v, pair);
+        }
+        w.chunks.push_back(std::move(b));
+    }
+    return w;
+}
+
+std::vector<double> validateWatched(NeuMipModel& model, WatchedSet& w, int levels) {
+    std::vector<double> sse(levels, 0.0), count(levels, 0.0);
+    for (const Batch& b : w.chunks) accumulateErrors(model, b, sse, count);
+    return psnrPerLevel(sse, count);
+}
+
+// Every pixel of every held-out pair at every level.
+std::vector<double> validateAll(NeuMipModel& model, const LevelTargets& v, std::vector<double>* mse) {
+    const int R = v.resolution, L = v.levels;
+    std::vector<double> sse(L, 0.0), count(L, 0.0);
+    Batch b(int64_t(R) * R);
+    for (int pair = 0; pair < v.pairCount(); ++pair)
+        for (int s = 0; s < L; ++s) {
+            for (int r = 0; r < R; ++r)
+                for (int i = 0; i < R; ++i) b.set(int64_t(r) * R + i, r, i, s, v, pair);
+            accumulateErrors(model, b, sse, count);
+        }
+    return psnrPerLevel(sse, count, mse);
+}
+
+double mean(const std::vector<double>& x) {
+    double s = 0;
+    for (double v : x) s += v;
+    return x.empty() ? 0.0 : s / double(x.size());
+}
+
+std::string runConfig(const TrainOptions& o, const Dataset& d) {
+    const ModelOptions& m = o.model;
+    return fmt::format(
+        "dataset={} R={} L={} c={} offset={} c_off={} L_off={} hidden={} layers={} iterations={} batch={} lr={} "
+        "final_lr={} decay={} loss={} seed={} blur={}..{} curriculum={} init={}",
+        d.folder.string(), m.resolution, m.levels, m.channels, m.offset, m.offsetChannels, m.offsetLevels, m.hidden,
+        m.layers, o.iterations, o.batch, o.learningRate, o.finalLearningRate, o.decayFraction, lossName(o.loss), o.seed,
+        o.blurStart, o.blurEnd, o.curriculumFraction, o.initStddev);
+}
+
+// Schedules, as functions of the run's progress f in [0, 1]: the step fraction, or with
+// --max-minutes the larger of the step and the time fractions (so a slow or busy machine still
+// completes the curriculum and the decay inside its time budget). Deterministic when the step
+// budget binds, so --resume reproduces them.
+double progressOf(const TrainOptions& o, int64_t step, double seconds) {
+    double f = double(step) / double(o.iterations);
+    if (o.maxMinutes > 0) f = std::max(f, seconds / (o.maxMinutes * 60));
+    return std::min(f, 1.0);
+}
+double blurSigmaAt(const TrainOptions& o, double f) {
+    if (o.curriculumFraction <= 0 || o.blurStart <= 0) return 0.0;
+    return o.blurStart * std::pow(o.blurEnd / o.blurStart, std::min(1.0, f / o.curriculumFraction));
+}
+double learningRateAt(const TrainOptions& o, double f) {
+    const double start = 1.0 - o.decayFraction;
+    if (f <= start || o.decayFraction <= 0) return o.learningRate;
+    return o.learningRate * std::pow(o.finalLearningRate / o.learningRate, std::min(1.0, (f - start) / o.decayFraction));
+}
+
+void setLearningRate(torch::optim::Adam& adam, double lr) {
+    for (auto& group : adam.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
+}
+
+void onInterrupt(int) { stopRequested = true; }
+
+}  // namespace
+
+const char* stopReasonName(StopReason reason) {
+    switch (reason) {
+        case StopReason::Completed: return "completed";
+        case StopReason::TimeLimit: return "time limit";
+        case StopReason::Interrupted: return "interrupted";
+        case StopReason::NonFinite: return "non-finite loss";
+    }
+    return "?";
+}
+
+const char* lossName(Loss loss) { return loss == Loss::L1 ? "l1" : "mse+0.1l1"; }
+
+void requestStop() { stopRequested = true; }
+
+TrainResult train(const TrainOptions& optionsIn) {
+    TrainOptions o = optionsIn;
+    stopRequested = false;
+    setThreads(o.threads);
+    keepFreedMemory();
+    const Dataset dataset = readDataset(o.dataset);
+    const std::string datasetFile = (dataset.folder / "dataset.json").string();
+    if (o.requiredResolution && *o.requiredResolution != dataset.resolution)
+        throw DatasetError(fmt::format("{}: \"resolution\" is {}, but --resolution {} was asked for", datasetFile,
+                                       dataset.resolution, *o.requiredResolution));
+    if (o.requiredBaseRadius && std::abs(*o.requiredBaseRadius - dataset.baseRadius) > 1e-6f)
+        throw DatasetError(fmt::format("{}: \"base_radius\" (σ0) is {}, but --base-radius {} was asked for",
+                                       datasetFile, dataset.baseRadius, *o.requiredBaseRadius));
+    o.model.resolution = dataset.resolution;
+    if ((dataset.resolution >> (o.model.levels - 1)) < 1)
+        throw DatasetError(fmt::format("{}: resolution {} has only {} levels, --levels {} was asked for", datasetFile,
+                                       dataset.resolution, int(std::log2(dataset.resolution)) + 1, o.model.levels));
+    o.model.offsetLevels = std::clamp(o.model.offsetLevels, 1, o.model.levels);
+    if (o.name.empty()) o.name = dataset.name;
+    if (o.checkpoint.empty()) o.checkpoint = o.out.string() + ".ckpt";
+    if (o.log.empty()) o.log = o.out.string() + ".csv";
+    const int L = o.model.levels;
+
+    ProgressPrinter printer(o.quiet);
+    auto say = [&](const std::string& text) {
+        if (!o.quiet) std::fprintf(stderr, "%s\n", text.c_str());
+    };
+    const auto prepStart = Clock::now();
+    say(fmt::format("{}: {} pairs at {}x{}, sigma0 {}; building {} level targets", dataset.folder.string(),
+                    dataset.pairs.size(), dataset.resolution, dataset.resolution, dataset.baseRadius, L));
+    const DatasetTargets targets = buildTargets(dataset, L, std::max(1, o.threads));
+    say(fmt::format("targets ready in {:.1f} s: {} train, {} validation pairs", secondsSince(prepStart),
+                    targets.train.pairCount(), targets.validation.pairCount()));
+
+    NeuMipModel model(o.model, o.seed, o.initStddev);
+    torch::optim::Adam adam(model.parameters(), torch::optim::AdamOptions(o.learningRate));
+    const std::string config = runConfig(o, dataset);
+    CheckpointState state;
+    state.config = config;
+    if (o.resume) {
+        state = loadCheckpoint(o.checkpoint, model, adam, config);
+        model.setOffsetFrozen(state.offsetFrozen);
+        say(fmt::format("resumed {} at step {} ({} of training)", o.checkpoint.string(), state.step,
+                        formatDuration(state.seconds)));
+    }
+
+    WatchedSet watched = makeWatchedSet(targets.validation, o.validationSamplesPerLevel, o.seed);
+    TrainResult result;
+    result.initialPsnr = validateWatched(model, watched, L);
+
+    std::ofstream csv;
+    const bool append = o.resume && std::filesystem::exists(o.log);
+    if (!o.log.parent_path().empty()) std::filesystem::create_directories(o.log.parent_path());
+    csv.open(o.log, append ? std::ios::app : std::ios::trunc);
+    if (!csv) throw std::runtime_error(fmt::format("{}: cannot write the training log", o.log.string()));
+    if (!append) {
+        csv << "step,seconds,samples,loss,learning_rate,offset_blur_sigma,val_psnr_mean";
+        for (int s = 0; s < L; ++s) csv << ",val_psnr_l" << s;
+        csv << "\n";
+    }
+    auto logRow = [&](int64_t step, double seconds, double loss, const std::vector<double>& psnr) {
+        const double f = progressOf(o, step, seconds);
+        csv << fmt::format("{},{:.2f},{},{:.6g},{:.6g},{:.4g},{:.4f}", step, seconds, step * int64_t(o.batch), loss,
+                           learningRateAt(o, f), model.offsetFrozen() ? 0.0 : blurSigmaAt(o, f), mean(psnr));
+        for (double p : psnr) csv << fmt::format(",{:.4f}", p);
+        csv << "\n";
+        csv.flush();
+    };
+    if (!o.resume) logRow(0, 0.0, NAN, result.initialPsnr);
+
+    auto previousHandler = std::signal(SIGINT, onInterrupt);
+    Batch batch(o.batch);
+    int64_t step = state.step;
+    double trainingSeconds = state.seconds;
+    double lossSum = 0;
+    int64_t lossCount = 0;
+    std::vector<double> psnr = result.initialPsnr;
+    double lastLoss = NAN;
+    auto lastValidation = Clock::now(), lastCheckpoint = Clock::now();
+    const int64_t sessionStartStep = step;
+    const double sessionStartSeconds = trainingSeconds;
+    int64_t lastGoodCheckpointStep = -1;
+    int64_t frozenAtStep = state.offsetFrozenAtStep;
+    ProgressState progress;
+    progress.iterations = o.iterations;
+
+    auto writeCheckpoint = [&] {
+        state.step = step;
+        state.seconds = trainingSeconds;
+        state.offsetFrozen = model.offsetFrozen();
+        state.offsetFrozenAtStep = frozenAtStep;
+        saveCheckpoint(o.checkpoint, model, adam, state);
+        lastGoodCheckpointStep = step;
+        lastCheckpoint = Clock::now();
+    };
+
+    result.stop = StopReason::Completed;
+    while (step < o.iterations) {
+        if (stopRequested || step == o.interruptAtStep) {
+            result.stop = StopReason::Interrupted;
+            break;
+        }
+        const double f = progressOf(o, step, trainingSeconds);
+        if (o.maxMinutes > 0 && trainingSeconds >= o.maxMinutes * 60) {
+            result.stop = StopReason::TimeLimit;
+            break;
+        }
+        const auto stepStart = Clock::now();
+        if (o.model.offset && !model.offsetFrozen()) {
+            if (f >= o.curriculumFraction) {
+                model.offsetBlurSigma = o.blurEnd;
+                model.freezeOffsetTexture();
+                frozenAtStep = step;
+            } else {
+                model.offsetBlurSigma = blurSigmaAt(o, f);
+            }
+        }
+        setLearningRate(adam, learningRateAt(o, f));
+        drawBatch(batch, targets.train, o.seed, step);
+        model.zero_grad(true);  // undefined grads: no fill, and a frozen tensor gets no Adam step
+        auto loss = lossOf(model.forward(batch.q), batch.target, o.loss);
+        const double value = step == o.nonFiniteAtStep ? double(NAN) : loss.item<double>();
+        if (!std::isfinite(value)) {
+            result.stop = StopReason::NonFinite;
+            result.message = fmt::format(
+                "the loss became {} at step {}; training stopped. {}", value, step,
+                lastGoodCheckpointStep >= 0
+                    ? fmt::format("The last good checkpoint is {} (step {}); resume from it with --resume, "
+                                  "perhaps with a lower --lr.",
+                                  o.checkpoint.string(), lastGoodCheckpointStep)
+                    : std::string("No checkpoint was written yet; try a lower --lr."));
+            break;
+        }
+        loss.backward();
+        adam.step();
+        ++step;
+        lossSum += value;
+        ++lossCount;
+        lastLoss = value;
+        trainingSeconds += secondsSince(stepStart);
+
+        const bool last = step == o.iterations;
+        if (last || secondsSince(lastValidation) >= o.validateEverySeconds) {
+            psnr = validateWatched(model, watched, L);
+            logRow(step, trainingSeconds, lossSum / double(std::max<int64_t>(1, lossCount)), psnr);
+            lossSum = 0;
+            lossCount = 0;
+            lastValidation = Clock::now();
+        }
+        if (secondsSince(lastCheckpoint) >= o.checkpointEverySeconds) writeCheckpoint();
+        const double rate =
+            double(step - sessionStartStep) / std::max(1e-9, trainingSeconds - sessionStartSeconds);
+        progress.step = step;
+        progress.loss = lastLoss;
+        progress.validationPsnr = mean(psnr);
+        progress.level0Psnr = psnr[0];
+        progress.samplesPerSecond = rate * o.batch;
+        progress.elapsedSeconds = trainingSeconds;
+        progress.etaSeconds = double(o.iterations - step) / rate;
+        if (o.maxMinutes > 0) progress.etaSeconds = std::min(progress.etaSeconds, o.maxMinutes * 60 - trainingSeconds);
+        printer.update(progress, last);
+    }
+    printer.finish();
+    std::signal(SIGINT, previousHandler);
+    result.steps = step;
+    result.trainingSeconds = trainingSeconds;
+
+    if (result.stop == StopReason::NonFinite) return result;
+    writeCheckpoint();
+    if (result.stop == StopReason::Interrupted) {
+        result.message = fmt::format("interrupted at step {}; checkpoint written to {}. Run the same command with "
+                                     "--resume to continue.",
+                                     step, o.checkpoint.string());
+        return result;
+    }
+
+    // Export, read the file back (half floats) and measure what was shipped.
+    Material material = model.toMaterial(o.name, dataset.baseRadius);
+    material.description = o.description;
+    saveMaterial(material, o.out, true);
+    Material shipped = loadMaterial(o.out);
+    NeuMipModel check(o.model, o.seed, o.initStddev);
+    check.loadFrom(shipped);
+    std::vector<double> mse;
+    result.finalPsnr = validateAll(check, targets.validation, &mse);
+    result.trainingSeconds = trainingSeconds;
+
+    nlohmann::json t;
+    t["trainer"] = "neumip-train";
+    t["source"] = dataset.source;
+    t["dataset"] = o.dataset.string();
+    t["dataset_name"] = dataset.name;
+    t["command"] = o.commandLine;
+    t["train_pairs"] = targets.train.pairCount();
+    t["iterations"] = step;
+    t["batch"] = o.batch;
+    t["samples"] = step * int64_t(o.batch);
+    t["optimizer"] = "adam";
+    t["learning_rate"] = o.learningRate;
+    t["final_learning_rate"] = o.finalLearningRate;
+    t["learning_rate_decay_fraction"] = o.decayFraction;
+    t["loss"] = lossName(o.loss);
+    t["seed"] = o.seed;
+    t["threads"] = o.threads;
+    t["init_stddev"] = o.initStddev;
+    if (o.model.offset)
+        t["curriculum"] = {{"offset_blur_start_texels", o.blurStart},
+                           {"offset_blur_end_texels", o.blurEnd},
+                           {"fraction_of_run", o.curriculumFraction},
+                           {"offset_frozen_at_step", frozenAtStep}};
+    t["training_seconds"] = std::round(trainingSeconds * 10) / 10;
+    t["stopped"] = stopReasonName(result.stop);
+    t["validation"] = {{"pairs", targets.validation.pairCount()},
+                       {"measure", "PSNR in dB (peak 1, linear RGB) of the mean squared error over every pixel of "
+                                   "every held-out direction pair, per pyramid level, of the exported half-float file"},
+                       {"psnr_db", result.finalPsnr},
+                       {"mse", mse}};
+    shipped.training = t;
+    shipped.description = o.description;
+    saveMaterial(shipped, o.out, true);
+    return result;
+}
+
+}  // namespace neumip::train

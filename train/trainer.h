@@ -1,0 +1,29 @@
+#pragma once
+// One training run: dataset -> fitted NeuMIP material (docs/training.md).
+#include <string>
+#include <vector>
+
+#include "train/options.h"
+
+namespace neumip::train {
+
+enum class StopReason { Completed, TimeLimit, Interrupted, NonFinite };
+const char* stopReasonName(StopReason reason);
+
+struct TrainResult {
+    StopReason stop = StopReason::Completed;
+    int64_t steps = 0;
+    double trainingSeconds = 0;
+    std::vector<double> initialPsnr;  // watched held-out subset, per level, before the first step
+    std::vector<double> finalPsnr;    // all held-out pixels, per level, of the exported material
+    std::string message;              // what to tell the user when the run did not complete
+};
+
+// Runs the whole thing: reads and checks the dataset, trains, validates, writes options.out (and
+// the checkpoint and CSV log as it goes). Throws DatasetError / std::runtime_error on bad input.
+TrainResult train(const TrainOptions& options);
+
+// Ask a running train() to checkpoint and return (what Ctrl-C does).
+void requestStop();
+
+}  // namespace neumip::train
