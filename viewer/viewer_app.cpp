@@ -67,9 +67,10 @@ public:
         const auto loadStart = Clock::now();
         if (!slot_.load(material)) throw MaterialError(slot_.error());
         materialMs_ = msSince(loadStart);
-        shot.material = fs::absolute(material);
-        if (std::find(state_.materials.begin(), state_.materials.end(), fs::weakly_canonical(material)) == state_.materials.end())
-            state_.materials.push_back(fs::weakly_canonical(material));
+        // One spelling of each material path (the catalogue's), so the picker finds the current one.
+        shot.material = fs::weakly_canonical(material);
+        if (std::find(state_.materials.begin(), state_.materials.end(), shot.material) == state_.materials.end())
+            state_.materials.push_back(shot.material);
         if (shot.light.type == Light::Type::Point) state_.lightDistance = glm::length(shot.light.position - shot.camera.target);
         state_.shot = state_.initial = shot;
         state_.renderScale = o.renderScale;
@@ -181,7 +182,7 @@ void Viewer::handleInput(float seconds) {
 void Viewer::selectMaterial(const fs::path& path) {
     if (slot_.load(path)) {
         renderer_->setMaterial(*slot_.current(), options_.latents);
-        state_.shot.material = fs::absolute(path);
+        state_.shot.material = fs::weakly_canonical(path);
         state_.message = fmt::format("loaded {}", path.filename().string());
         state_.messageIsError = false;
     }
