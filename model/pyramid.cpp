@@ -6,7 +6,10 @@
 namespace neumip {
 
 void sampleBilinear(const Texture& t, glm::vec2 uv, float* out) {
-    const float x = uv.x * t.size - 0.5f, y = uv.y * t.size - 0.5f;
+    // A non-finite coordinate (an offset from infinite inputs) reads texel 0 instead of indexing
+    // out of bounds; the caller's finiteOrZero deals with the value.
+    const float x = std::isfinite(uv.x) ? uv.x * t.size - 0.5f : 0.0f;
+    const float y = std::isfinite(uv.y) ? uv.y * t.size - 0.5f : 0.0f;
     const float fx = std::floor(x), fy = std::floor(y);
     const float ax = x - fx, ay = y - fy;
     auto wrap = [n = t.size](float i) {
