@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -51,8 +52,10 @@ class ViewerScreenshot : public ::testing::Test {
 protected:
     void SetUp() override {
         if (!haveXvfb()) GTEST_SKIP() << "xvfb-run / Xvfb not installed (Debian package xvfb)";
-        dir = fs::temp_directory_path() / ("neumip_viewer_screenshot_" + std::to_string(::getpid()) + "_" +
-                                           ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+        for (char& c : name)
+            if (c == '/') c = '_';  // parameterised tests are named "Test/N"
+        dir = fs::temp_directory_path() / ("neumip_viewer_screenshot_" + std::to_string(::getpid()) + "_" + name);
         fs::remove_all(dir);
         fs::create_directories(dir);
         TestMaterialOptions o;  // the default test material: 7 channels, offset module, 25-wide decoder
@@ -68,13 +71,28 @@ protected:
 
 }  // namespace
 
-TEST_F(ViewerScreenshot, EqualsCaptureOfTheSameScene) {
-    // Not the defaults: a point light, uv scale, exposure and a non-square window, so that every
-    // one of them has to reach the viewer's render the same way it reaches neumip-capture's.
-    writeScene({{"material", "test.neumip"}, {"mesh", "plane"}, {"width", 240}, {"height", 160}, {"uv_scale", {2.0, 3.0}},
-                {"exposure", 0.5}, {"camera", {{"position", {0.4, 1.6, 1.9}}, {"target", {0.1, 0.0, 0.0}}, {"fov_deg", 50}}},
-                {"light", {{"type", "point"}, {"position", {-0.8, 1.5, 0.6}}, {"intensity", 2.5}}},
-                {"output", "capture.png"}});
+// Scenes that differ from the defaults in what reaches the shader: a point light, uv scale,
+// exposure and a non-square window; and a directional light with an orthographic camera, which
+// neumip-capture folds into its shader as constants while the viewer keeps them uniforms (so the
+// light can move without a recompile): the images must still agree.
+nlohmann::json pointLightScene() {
+    return {{"material", "test.neumip"}, {"mesh", "plane"}, {"width", 240}, {"height", 160}, {"uv_scale", {2.0, 3.0}},
+            {"exposure", 0.5}, {"camera", {{"position", {0.4, 1.6, 1.9}}, {"target", {0.1, 0.0, 0.0}}, {"fov_deg", 50}}},
+            {"light", {{"type", "point"}, {"position", {-0.8, 1.5, 0.6}}, {"intensity", 2.5}}},
+            {"output", "capture.png"}};
+}
+
+nlohmann::json directionalOrthographicScene() {
+    return {{"material", "test.neumip"}, {"mesh", "plane"}, {"width", 200}, {"height", 200}, {"uv_scale", 1.5},
+            {"camera", {{"type", "orthographic"}, {"position", {0.8, 2.0, 1.2}}, {"extent", 2.4}}},
+            {"light", {{"type", "directional"}, {"direction", {0.3, 0.8, -0.4}}, {"intensity", 1.5}}},
+            {"output", "capture.png"}};
+}
+
+class ViewerEqualsCapture : public ViewerScreenshot, public ::testing::WithParamInterface<int> {};
+
+TEST_P(ViewerEqualsCapture, OfTheSameScene) {
+    writeScene(GetParam() == 0 ? pointLightScene() : directionalOrthographicScene());
     const std::string view = NEUMIP_VIEW_EXE;
     ASSERT_EQ(run(underXvfb(view + " --scene " + (dir / "scene.json").string() + " --frames 3 --no-panel --no-vsync" +
                             " --screenshot " + (dir / "view.png").string() + " --window-screenshot " +
@@ -88,12 +106,12 @@ TEST_F(ViewerScreenshot, EqualsCaptureOfTheSameScene) {
     const Image capture = readImage(dir / "capture.png");
     const Image screenshot = readImage(dir / "view.png");
     const Image window = readImage(dir / "window.png");
-    ASSERT_EQ(capture.width, 240);
-    ASSERT_EQ(capture.height, 160);
     for (const Image* image : {&screenshot, &window}) {
         ASSERT_EQ(image->width, capture.width);
         ASSERT_EQ(image->height, capture.height);
-        EXPECT_LE(maxAbsDifference(*image, capture), kOneCodeValue);
+        const double d = maxAbsDifference(*image, capture);
+        std::printf("%s vs capture: max difference %.0f code values\n", image == &screenshot ? "screenshot" : "window", d * 255.0);
+        EXPECT_LE(d, kOneCodeValue);
     }
     // The image is not trivially equal (e.g. all black): the lit plane covers most pixels.
     double sum = 0;
@@ -108,6 +126,9 @@ TEST_F(ViewerScreenshot, EqualsCaptureOfTheSameScene) {
     ASSERT_EQ(recapture.width, screenshot.width);
     EXPECT_LE(maxAbsDifference(recapture, screenshot), kOneCodeValue);
 }
+
+INSTANTIATE_TEST_SUITE_P(Scenes, ViewerEqualsCapture, ::testing::Values(0, 1),
+                         [](const ::testing::TestParamInfo<int>& i) { return i.param == 0 ? "PointLight" : "DirectionalOrthographic"; });
 
 TEST_F(ViewerScreenshot, PanelDrawsOverTheRenderOnly) {
     // With the panel shown the window differs from the render (the panel is there), but the
