@@ -19,6 +19,7 @@ Image renderFootprintImage(const PeriodicScene& scene, const MaterialSource& sou
     const int n = s.resolution;
     Image image(n, n, 3);
     if (wi.z <= 0.0f || wo.z <= 0.0f) return image;  // the surface faces away: M = 0
+    const PatchLight light = PatchLight::directional(wi);
     std::atomic<int> nextRow{0};
     auto work = [&]() {
         for (int r; (r = nextRow++) < n;) {
@@ -30,7 +31,7 @@ Image renderFootprintImage(const PeriodicScene& scene, const MaterialSource& sou
                 for (int k = 0; k < s.spp; ++k) {
                     const glm::vec2 g = gaussianPair(random);
                     const glm::vec3 origin(float(u + s.sigma / n * g.x), float(v + s.sigma / n * g.y), 0.0f);
-                    sum += glm::dvec3(tracePath(scene, source, origin, -wo, wi, s.bounces, random, counter));
+                    sum += glm::dvec3(tracePath(scene, source, origin, -wo, light, s.bounces, random, counter));
                 }
                 for (int c = 0; c < 3; ++c) image.at(i, r, c) = float(sum[c] / s.spp);
             }

@@ -1,9 +1,188 @@
 #include "reference/scene_render.h"
 
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <memory>
 #include <stdexcept>
+#include <thread>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <nlohmann/json.hpp>
+
+#include "reference/footprint_image.h"
+#include "reference/progress.h"
+#include "scene/footprint.h"
 
 namespace neumip::reference {
+namespace {
 
-void renderScene(const RenderOptions&) { throw std::runtime_error("render: not implemented yet"); }
+// The pixel filter is truncated at this many standard deviations (docs/conventions.md).
+constexpr float kFilterTruncation = 3.0f;
+
+float truncatedGaussian(Random& random) {
+    for (;;) {
+        const glm::vec2 g = gaussianPair(random);
+        if (std::abs(g.x) <= kFilterTruncation) return g.x;
+        if (std::abs(g.y) <= kFilterTruncation) return g.y;
+    }
+}
+
+// The plane mesh: [-1, 1]² in XZ, normal +y, mesh uv u = (x + 1)/2, v = (1 - z)/2; with
+// uv_scale s the patch's local frame (periods) is x_l = (x + 1) s/2, y_l = (1 - z) s/2,
+// z_l = y s/2: a period is 2/s world units in every axis, the mesostructure lies below the mesh.
+struct PlanePatch {
+    float k;  // periods per world unit
+    glm::vec3 toLocalPoint(const glm::vec3& p) const { return {(p.x + 1.0f) * k, (1.0f - p.z) * k, p.y * k}; }
+    static glm::vec3 toLocalDirection(const glm::vec3& d) { return {d.x, -d.z, d.y}; }
+};
+
+PatchLight patchLight(const Light& light, const PlanePatch& patch) {
+    PatchLight l;
+    l.intensity = light.intensity;
+    l.periodsPerUnit = patch.k;
+    if (light.type == Light::Type::Directional) {
+        l.direction = glm::normalize(PlanePatch::toLocalDirection(light.direction));
+    } else {
+        l.type = PatchLight::Type::Point;
+        l.position = patch.toLocalPoint(light.position);
+    }
+    return l;
+}
+
+Image renderFlat(const Shot& shot, const PeriodicScene& scene, const MaterialSource& source, const RenderOptions& o,
+                 uint64_t key) {
+    auto direction = [](glm::vec2 xy) { return glm::vec3(xy, std::sqrt(std::max(0.0f, 1.0f - glm::dot(xy, xy)))); };
+    FootprintSettings s;
+    s.resolution = shot.width;
+    s.sigma = 0.5 * std::exp2(double(shot.level));  // σ0 = 0.5 texels at level 0, doubling per level
+    s.spp = o.spp;
+    s.bounces = o.bounces;
+    s.threads = o.threads;
+    s.key = key;
+    Progress progress("render " + shot.name, uint64_t(shot.width), o.progress);
+    const Image m = renderFootprintImage(scene, source, direction(shot.wi), direction(shot.wo), s,
+                                         [&](uint64_t rays) { progress.advance(1, rays); });
+    progress.finish();
+    Image out(m.width, m.height, 4, 1.0f);
+    for (int r = 0; r < m.height; ++r)
+        for (int i = 0; i < m.width; ++i)
+            for (int c = 0; c < 3; ++c) out.at(i, r, c) = m.at(i, r, c) * shot.light.intensity;
+    return out;
+}
+
+}  // namespace
+
+std::filesystem::path resolveSourcePath(const std::filesystem::path& material) {
+    namespace fs = std::filesystem;
+    fs::path folder;
+    if (fs::is_directory(material)) folder = material;
+    else if (material.filename() == "material.json") folder = material.parent_path();
+    else return material;  // a material source
+    const fs::path file = folder / "material.json";
+    std::ifstream in(file);
+    if (!in) throw std::runtime_error(file.string() + ": cannot open");
+    nlohmann::json doc;
+    try {
+        doc = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::exception& e) {
+        throw std::runtime_error(file.string() + ": not valid JSON: " + e.what());
+    }
+    if (!doc.contains("training") || !doc["training"].is_object() || !doc["training"].contains("source") ||
+        !doc["training"]["source"].is_string() || doc["training"]["source"].get<std::string>().empty())
+        throw std::runtime_error(file.string() + ": field 'training.source': missing; the reference renderer needs the material source");
+    const fs::path source = doc["training"]["source"].get<std::string>();
+    if (source.is_absolute()) return source;
+    for (fs::path dir = fs::absolute(folder); ; dir = dir.parent_path()) {
+        if (fs::is_regular_file(dir / source)) return dir / source;
+        if (dir == dir.parent_path()) break;
+    }
+    throw std::runtime_error(file.string() + ": field 'training.source': " + source.string() +
+                             " found neither in the folder nor in any folder above it");
+}
+
+Image renderShot(const Shot& shot, const PeriodicScene& scene, const MaterialSource& source, const RenderOptions& o,
+                 uint64_t key) {
+    if (shot.view != ShotView::Radiance) throw std::runtime_error("shot " + shot.name + ": \"view\": the reference renders radiance only");
+    if (shot.mode == ShotMode::Flat) return renderFlat(shot, scene, source, o, key);
+    if (shot.mesh != "plane") throw std::runtime_error("shot " + shot.name + ": \"mesh\": the reference renders the plane mesh only");
+    if (shot.uvScale.x != shot.uvScale.y)
+        throw std::runtime_error("shot " + shot.name + ": \"uv_scale\": the reference needs equal scales (a stretched mesostructure has no single depth scale)");
+    const PlanePatch patch{shot.uvScale.x * 0.5f};
+    const PatchLight light = patchLight(shot.light, patch);
+    const int w = shot.width, h = shot.height;
+    const glm::mat4 inverseViewProjection = glm::inverse(shot.camera.projection(float(w) / float(h)) * shot.camera.view());
+    auto unproject = [&](float ndcX, float ndcY, float ndcZ) {
+        const glm::vec4 p = inverseViewProjection * glm::vec4(ndcX, ndcY, ndcZ, 1.0f);
+        return glm::vec3(p) / p.w;
+    };
+    Image image(w, h, 4);
+    Progress progress("render " + shot.name, uint64_t(h), o.progress);
+    std::atomic<int> nextRow{0};
+    auto work = [&]() {
+        for (int y; (y = nextRow++) < h;) {
+            RayCounter counter;
+            for (int x = 0; x < w; ++x) {
+                Random random(hashKey(key, uint64_t(x), uint64_t(y)));
+                glm::dvec3 sum(0.0);
+                int onMesh = 0;
+                for (int k = 0; k < o.spp; ++k) {
+                    // Pixel centre (x + 0.5, y + 0.5), y down, plus the Gaussian pixel filter.
+                    const float px = x + 0.5f + kPixelFilterSigma * truncatedGaussian(random);
+                    const float py = y + 0.5f + kPixelFilterSigma * truncatedGaussian(random);
+                    const float ndcX = 2.0f * px / w - 1.0f, ndcY = 1.0f - 2.0f * py / h;
+                    const glm::vec3 nearPoint = unproject(ndcX, ndcY, -1.0f);
+                    const glm::vec3 d = glm::normalize(unproject(ndcX, ndcY, 1.0f) - nearPoint);
+                    if (std::abs(d.y) < 1e-12f) continue;
+                    const float t = -nearPoint.y / d.y;
+                    if (t <= 0.0f) continue;
+                    const glm::vec3 p = nearPoint + t * d;
+                    if (std::abs(p.x) > 1.0f || std::abs(p.z) > 1.0f) continue;
+                    ++onMesh;
+                    const glm::vec3 local = glm::normalize(PlanePatch::toLocalDirection(d));
+                    if (local.z >= 0.0f) continue;  // seen from below: ωo.z <= 0, black
+                    glm::vec3 origin = patch.toLocalPoint(p);
+                    origin.z = 0.0f;  // on the top plane exactly
+                    sum += glm::dvec3(tracePath(scene, source, origin, local, light, o.bounces, random, counter));
+                }
+                const glm::dvec3 background = glm::dvec3(shot.background) * double(o.spp - onMesh);
+                for (int c = 0; c < 3; ++c) image.at(x, y, c) = float((sum[c] + background[c]) / o.spp);
+                image.at(x, y, 3) = float(onMesh) / o.spp;
+            }
+            progress.advance(1, counter.rays);
+        }
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < std::max(1, o.threads); ++t) pool.emplace_back(work);
+    work();
+    for (auto& t : pool) t.join();
+    progress.finish();
+    return image;
+}
+
+void renderScene(const RenderOptions& o) {
+    namespace fs = std::filesystem;
+    const std::vector<Shot> shots = loadScene(o.scene);
+    // Sources and their Embree scenes are built once per file.
+    std::map<fs::path, std::pair<std::unique_ptr<MaterialSource>, std::unique_ptr<PeriodicScene>>> cache;
+    for (size_t k = 0; k < shots.size(); ++k) {
+        const Shot& shot = shots[k];
+        const fs::path sourcePath = fs::weakly_canonical(resolveSourcePath(shot.material));
+        auto& entry = cache[sourcePath];
+        if (!entry.first) {
+            entry.first = std::make_unique<MaterialSource>(loadSource(sourcePath));
+            entry.second = std::make_unique<PeriodicScene>(*entry.first, o.threads);
+        }
+        fs::path output;
+        if (!o.out.empty()) output = (shots.size() == 1 && o.out.extension() == ".exr") ? o.out : o.out / (shot.name + ".exr");
+        else if (!shot.output.empty()) output = fs::path(shot.output).replace_extension(".exr");
+        else throw std::runtime_error(o.scene.string() + ": shot " + shot.name + ": \"output\": missing (or pass --out)");
+        const Image image = renderShot(shot, *entry.second, *entry.first, o, hashKey(o.seed, k));
+        writeImage(output, image);
+        std::fprintf(stderr, "wrote %s (%s, %d spp, %d bounces)\n", output.c_str(), sourcePath.c_str(), o.spp, o.bounces);
+    }
+}
 
 }  // namespace neumip::reference

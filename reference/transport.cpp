@@ -12,8 +12,24 @@ constexpr float kRayOffset = 1e-5f;
 
 }  // namespace
 
+bool PatchLight::toward(const glm::vec3& p, glm::vec3& wi, float& distance, float& irradiance) const {
+    if (type == Type::Directional) {
+        wi = direction;
+        distance = std::numeric_limits<float>::infinity();
+        irradiance = intensity;
+    } else {
+        const glm::vec3 d = position - p;
+        distance = glm::length(d);
+        if (!(distance > 0.0f)) return false;
+        wi = d / distance;
+        const float worldDistance = distance / periodsPerUnit;
+        irradiance = intensity / (worldDistance * worldDistance);
+    }
+    return wi.z > 0.0f;
+}
+
 glm::vec3 tracePath(const PeriodicScene& scene, const MaterialSource& source, glm::vec3 origin, glm::vec3 direction,
-                    const glm::vec3& wi, int bounces, Random& random, RayCounter& counter) {
+                    const PatchLight& light, int bounces, Random& random, RayCounter& counter) {
     constexpr float kInf = std::numeric_limits<float>::infinity();
     glm::vec3 radiance(0.0f), throughput(1.0f);
     for (int depth = 0;; ++depth) {
@@ -26,10 +42,15 @@ glm::vec3 tracePath(const PeriodicScene& scene, const MaterialSource& source, gl
         if (wo.z <= 0.0f) break;
         const BrdfParameters brdf = source.materials[hit.material].at(glm::vec2(hit.position));
         const glm::vec3 p = hit.position + kRayOffset * hit.normal;
-        const glm::vec3 wiLocal = frame.toLocal(wi);
-        if (wiLocal.z > 0.0f) {
-            ++counter.rays;
-            if (!scene.occluded(p, wi, kInf)) radiance += throughput * (kPi * wiLocal.z) * evaluateBrdf(brdf, wiLocal, wo);
+        glm::vec3 wi;
+        float distance, irradiance;
+        if (light.toward(p, wi, distance, irradiance)) {
+            const glm::vec3 wiLocal = frame.toLocal(wi);
+            if (wiLocal.z > 0.0f) {
+                ++counter.rays;
+                if (!scene.occluded(p, wi, distance))
+                    radiance += throughput * (kPi * irradiance * wiLocal.z) * evaluateBrdf(brdf, wiLocal, wo);
+            }
         }
         if (depth == bounces) break;
         const float xi0 = random.uniform(), xi1 = random.uniform(), xi2 = random.uniform();

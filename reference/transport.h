@@ -14,10 +14,26 @@ struct RayCounter {
     uint64_t rays = 0;
 };
 
-// One path from `origin` along `direction` (unit). `wi`: unit direction to the light.
-// bounces = 0: direct light only; each further bounce adds one scattering event before the
-// light is connected.
+// The light, in the local frame of the patch (texture space, periods). Directional: unit
+// irradiance times `intensity` on a surface facing it. Point: radiant intensity `intensity`,
+// irradiance intensity / d² with d in world units (d_world = d_periods / periodsPerUnit).
+struct PatchLight {
+    enum class Type { Directional, Point } type = Type::Directional;
+    glm::vec3 direction{0.0f, 0.0f, 1.0f};  // directional: unit, toward the light
+    glm::vec3 position{0.0f};               // point: local position, periods
+    float intensity = 1.0f;
+    float periodsPerUnit = 1.0f;
+
+    static PatchLight directional(const glm::vec3& wi) { PatchLight l; l.direction = wi; return l; }
+    // Direction toward the light from p, its distance (periods) and the irradiance it delivers
+    // to a surface facing it. A light below the macro surface (direction.z <= 0) delivers none:
+    // M = 0 there (NEUMIP.md §1).
+    bool toward(const glm::vec3& p, glm::vec3& wi, float& distance, float& irradiance) const;
+};
+
+// One path from `origin` along `direction` (unit). bounces = 0: direct light only; each
+// further bounce adds one scattering event before the light is connected.
 glm::vec3 tracePath(const PeriodicScene& scene, const MaterialSource& source, glm::vec3 origin, glm::vec3 direction,
-                    const glm::vec3& wi, int bounces, Random& random, RayCounter& counter);
+                    const PatchLight& light, int bounces, Random& random, RayCounter& counter);
 
 }  // namespace neumip::reference
