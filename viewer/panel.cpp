@@ -122,7 +122,6 @@ void cameraSection(ViewerState& state, PanelActions& actions) {
     ImGui::SameLine();
     ImGui::Checkbox("redraw every frame", &state.continuous);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("otherwise the material is drawn only when something changed");
-    ImGui::SameLine();
     if (ImGui::Button("reset (R)")) actions.reset = true;
     ImGui::SameLine();
     if (ImGui::Button("screenshot (S)")) actions.screenshot = true;
