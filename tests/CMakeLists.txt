@@ -14,3 +14,7 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/CMakeLists.txt)
   add_subdirectory(viewer)
 endif()
+
+# Golden renders are bit-identical across runs, llvmpipe thread counts and OSMesa vs EGL.
+add_test(NAME determinism COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-determinism.sh)
+set_tests_properties(determinism PROPERTIES ENVIRONMENT "NEUMIP_CAPTURE=$<TARGET_FILE:neumip-capture>" LABELS gl)
