@@ -12,7 +12,7 @@ struct ViewerOptions {
     std::vector<std::filesystem::path> materialFolders;  // searched for *.neumip, in order
     std::filesystem::path material;   // the material to open; empty: the default one
     std::filesystem::path scene;      // start from the first shot of this scene file
-    int width = 1024, height = 640;   // window size without a scene (a scene's shot sets it)
+    int width = 1120, height = 720;   // window size without a scene (a scene's shot sets it)
     int frames = 0;                   // > 0: exit after this many rendered frames
     std::filesystem::path screenshot;        // after the last frame: the render, as neumip-capture writes it
     std::filesystem::path windowScreenshot;  // after the last frame: the whole window
