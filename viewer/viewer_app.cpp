@@ -240,9 +240,13 @@ bool Viewer::mustDraw() const {
 bool Viewer::drawFrame() {
     try {
         const bool first = !drawn_.has_value() && firstDrawMs_ == 0.0;
+        const auto start = Clock::now();
         timer_->begin();
-        const double ms = renderer_->draw(state_.shot);
+        // draw() returns the time of the draw alone; the wall time here also holds the shader
+        // generation and compile of a new program (the first frame's cost).
+        renderer_->draw(state_.shot);
         timer_->end();
+        const double ms = msSince(start);
         if (first) firstDrawMs_ = ms;
         else drawMs_.add(ms);
         drawn_ = state_.shot;
@@ -356,7 +360,7 @@ void Viewer::report() const {
                  "neumip-view: first frame %.0f ms after launch (process start to viewer %.0f ms, material load %.0f ms, "
                  "window, GL and panel set-up %.0f ms, window with the compiling note at %.0f ms, first draw with "
                  "shader generation and compile %.0f ms)\n"
-                 "neumip-view: median of the last %zu frames: material pass %.2f ms (GL timer query), draw() %.2f ms "
+                 "neumip-view: median of the last %zu frames: material pass %.2f ms (GL timer query), draw %.2f ms "
                  "(wall, with glFinish), %.2f ms between frames\n",
                  context_->backendName(), context_->renderer().c_str(), context_->version().c_str(), firstFrameMs_,
                  startMs_, materialMs_, windowMs_, noteFrameMs_, firstDrawMs_, gpuMs_.size(), gpuMs_.median(), drawMs_.median(), frameMs_.median());
