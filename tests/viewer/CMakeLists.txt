@@ -9,10 +9,11 @@ add_executable(viewer_material_tests material_catalog_test.cpp)
 target_link_libraries(viewer_material_tests PRIVATE neumip_viewer_core GTest::gtest_main)
 gtest_discover_tests(viewer_material_tests DISCOVERY_TIMEOUT 60)
 
-# Starts neumip-view under Xvfb and compares its screenshots with neumip-capture's image.
+# Starts neumip-view under Xvfb and compares its screenshots with neumip-capture's image. One at a
+# time: two "xvfb-run -a" started together can pick the same display number.
 add_executable(viewer_screenshot_test screenshot_test.cpp)
 target_link_libraries(viewer_screenshot_test PRIVATE neumip_material neumip_imaging GTest::gtest_main)
 target_compile_definitions(viewer_screenshot_test PRIVATE NEUMIP_VIEW_EXE="$<TARGET_FILE:neumip-view>"
                                                           NEUMIP_CAPTURE_EXE="$<TARGET_FILE:neumip-capture>")
 add_dependencies(viewer_screenshot_test neumip-view neumip-capture)
-gtest_discover_tests(viewer_screenshot_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl TIMEOUT 120)
+gtest_discover_tests(viewer_screenshot_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl TIMEOUT 120 RESOURCE_LOCK xvfb)
