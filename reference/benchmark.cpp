@@ -1,6 +1,7 @@
 #include "reference/benchmark.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <mutex>
 
@@ -40,6 +41,24 @@ void runBenchmark(const BenchmarkOptions& o) {
                 double(rays) / (double(o.images) * o.resolution * o.resolution * o.spp), rays / seconds * 1e-6);
     std::printf("predicted dataset of %d pairs: %s (%.0f s)\n", o.datasetPairs,
                 formatDuration(setup + perImage * o.datasetPairs).c_str(), setup + perImage * o.datasetPairs);
+    // Monte Carlo noise of one image: two renders of the first pair with independent samples
+    // differ by sqrt(2) times the per-pixel noise.
+    FootprintSettings s;
+    s.resolution = o.resolution;
+    s.spp = o.spp;
+    s.bounces = o.bounces;
+    s.threads = o.threads;
+    s.key = hashKey(o.seed, 3, 0);
+    const Image a = renderFootprintImage(scene, source, pairs[0].wi, pairs[0].wo, s);
+    s.key = hashKey(o.seed, 4, 0);
+    const Image b = renderFootprintImage(scene, source, pairs[0].wi, pairs[0].wo, s);
+    double squares = 0.0, sum = 0.0;
+    for (size_t k = 0; k < a.pixels.size(); ++k) {
+        squares += double(a.pixels[k] - b.pixels[k]) * (a.pixels[k] - b.pixels[k]);
+        sum += a.pixels[k];
+    }
+    const double noise = std::sqrt(squares / a.pixels.size() / 2.0), mean = sum / a.pixels.size();
+    std::printf("noise of one image (first pair): rms %.4f, mean %.4f, relative %.1f %%\n", noise, mean, 100.0 * noise / mean);
 }
 
 }  // namespace neumip::reference

@@ -4,8 +4,9 @@
 // the unit cells it crosses inside the slab -H <= z <= 0) and intersected in each cell's local
 // frame, so grazing rays and shadow rays see the neighbouring tiles however far they travel.
 // Invariant of every source: its meshes cover the period's surface inside the unit cell
-// completely, with a small overlap past the cell's edges (heightfields: half a texel; yarns:
-// 0.02 periods), so the cells' slightly overlapping ray intervals leave no crack.
+// completely, with a small overlap past the cell's edges (heightfields: half a texel; yarn
+// tubes: swept 0.02 periods further than their section reaches), so the cells' slightly
+// overlapping ray intervals leave no crack (tests/reference/periodicity_test.cpp).
 #include <cstdint>
 #include <vector>
 

@@ -1,5 +1,6 @@
 #include "reference/woven_yarn.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -8,14 +9,18 @@ namespace {
 
 constexpr float kPi = 3.14159265358979323846f;
 
-// A closed tube around the curve centre(s), s in [s0, s1], with a section of half-axes
+// A tube (open at its ends) around the curve centre(s), with a section of half-axes
 // (width, thickness) along the side and up vectors of the curve's frame. The frame's side
 // vector comes from `side(s)`, made orthogonal to the tangent.
+// The rings sit at s = k / perPeriod for k in [-extra, perPeriod + extra], so the rings one
+// period apart are the same ring translated: the tessellation itself is periodic, and a point
+// on a facet near one cell edge lies on the same facet seen from the neighbouring cell.
 void sweepTube(const std::function<glm::vec3(float)>& centre, const std::function<glm::vec3(float)>& side,
-               float width, float thickness, float s0, float s1, int segments, int ring, TriangleMesh& mesh) {
+               float width, float thickness, int perPeriod, int extra, int ring, TriangleMesh& mesh) {
     const unsigned first = unsigned(mesh.vertices.size());
+    const int segments = perPeriod + 2 * extra;
     for (int k = 0; k <= segments; ++k) {
-        const float s = s0 + (s1 - s0) * k / segments;
+        const float s = float(k - extra) / float(perPeriod);
         const float ds = 1e-3f;
         const glm::vec3 c = centre(s);
         const glm::vec3 t = glm::normalize(centre(s + ds) - centre(s - ds));
@@ -49,9 +54,14 @@ void makeWeave(const WeaveOptions& o, MaterialSource& source) {
     const float a = twisted ? 0.2f : 0.1f;
     const float zc = -(a + t);
     source.depth = 2.0f * (a + t);
-    const float margin = 0.02f;  // sweep past the period so the tile's edges overlap
-    const int segments = twisted ? 96 * o.twist : 192;
-    const int ring = twisted ? 20 : 32;
+    // Sweep past the period on both ends. Every point of a section lies within max(w, t) of the
+    // centre, so a margin of max(w, t) + 0.02 leaves the open tube ends outside the cell and
+    // the surface inside it complete (the sections are tilted where the yarn climbs: a margin
+    // smaller than the section leaves a hole at the cell's edge).
+    const float margin = std::max(w, t) + 0.02f;
+    const int perPeriod = twisted ? 96 * o.twist : 192;  // segments per period (96 per twist turn)
+    const int extra = int(std::ceil(margin * perPeriod));
+    const int ring = twisted ? 28 : 32;
 
     source.materials.clear();
     auto lambert = [](glm::vec3 albedo) {
@@ -91,7 +101,7 @@ void makeWeave(const WeaveOptions& o, MaterialSource& source) {
                 TriangleMesh mesh;
                 mesh.material = 1 + yarnKind * plies + p;
                 if (!twisted) {
-                    sweepTube(centre, yarnSide, w, t, -margin, 1.0f + margin, segments, ring, mesh);
+                    sweepTube(centre, yarnSide, w, t, perPeriod, extra, ring, mesh);
                 } else {
                     const float phase = 2.0f * kPi * p / plies;
                     const float turns = float(o.twist);
@@ -106,7 +116,7 @@ void makeWeave(const WeaveOptions& o, MaterialSource& source) {
                         return c + plyOffset * (std::cos(psi) * sv + std::sin(psi) * up);
                     };
                     auto plySide = [=](float s) { return plyCentre(s) - centre(s); };  // radial
-                    sweepTube(plyCentre, plySide, plyRadius, plyRadius, -margin, 1.0f + margin, segments, ring, mesh);
+                    sweepTube(plyCentre, plySide, plyRadius, plyRadius, perPeriod, extra, ring, mesh);
                 }
                 source.meshes.push_back(std::move(mesh));
             }

@@ -16,8 +16,13 @@ REF="$BUILD/reference/neumip-reference"
 [ -x "$REF" ] || { echo "make-datasets: $REF not built (cmake --build $BUILD --target neumip-reference)" >&2; exit 1; }
 
 dataset() {  # NAME: one seeded, documented command per material
-    "$REF" dataset "sources/$1.json" --out "datasets/$1" \
+    # Written beside the final folder and moved in place when complete, so a reader never sees
+    # a half-written dataset.
+    rm -rf "datasets/$1.partial"
+    "$REF" dataset "sources/$1.json" --out "datasets/$1.partial" \
         --resolution 256 --pairs 200 --validation 40 --spp 16 --bounces 1 --seed 1 --threads "$THREADS"
+    rm -rf "datasets/$1"
+    mv "datasets/$1.partial" "datasets/$1"
 }
 
 materials=("$@")
