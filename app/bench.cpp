@@ -3,6 +3,8 @@
 // first-frame time (shader generation + compile + llvmpipe JIT).
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
+#include <ctime>
 #include <cstdio>
 #include <filesystem>
 #include <vector>
@@ -25,7 +27,16 @@ struct Variant {
     ShaderOptions options;
     double firstMs = 0.0;
     std::vector<double> times;
+    std::vector<double> cpuTimes;
 };
+
+// CPU time of the whole process (llvmpipe's rasterizer threads included): on a shared machine
+// it moves far less with other load than wall-clock time does.
+double processCpuMs() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
 
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
@@ -73,7 +84,11 @@ int main(int argc, char** argv) {
     app.add_option("--sizes", sizes, "image sizes");
     app.add_option("--latents", precision, "latent precision")->check(CLI::IsMember({"half", "float"}));
     app.add_flag("--general", compareGeneral, "also time the general (unspecialised) shader of each variant");
+    bool warmCache = false;
+    app.add_flag("--warm-cache", warmCache, "let Mesa's on-disk shader cache serve the first frame (default: cold JIT)");
     CLI11_PARSE(app, argc, argv);
+    // The first-frame column is meant to show the llvmpipe JIT; Mesa's on-disk cache would hide it.
+    if (!warmCache) setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
 
     try {
         auto context = gl::createContext(gl::parseBackend(backend));
@@ -107,13 +122,19 @@ int main(int argc, char** argv) {
             for (int k = 0; k < warmup; ++k) renderer.draw(v.shot, v.options);
         }
         for (int k = 0; k < frames; ++k)
-            for (Variant& v : variants) v.times.push_back(renderer.draw(v.shot, v.options));
+            for (Variant& v : variants) {
+                const double cpuStart = processCpuMs();
+                v.times.push_back(renderer.draw(v.shot, v.options));
+                v.cpuTimes.push_back(processCpuMs() - cpuStart);
+            }
 
-        std::printf("\n%-36s %12s %10s %10s\n", "variant", "first frame", "median ms", "min ms");
+        std::printf("\n%-36s %12s %10s %10s %12s\n", "variant", "first frame", "median ms", "min ms", "median CPU ms");
         for (const Variant& v : variants)
-            std::printf("%-36s %9.0f ms %10.2f %10.2f\n", v.name.c_str(), v.firstMs, median(v.times),
-                        *std::min_element(v.times.begin(), v.times.end()));
-        std::printf("(%d frames each, interleaved; first frame includes shader generation and JIT)\n", frames);
+            std::printf("%-36s %9.0f ms %10.2f %10.2f %12.2f\n", v.name.c_str(), v.firstMs, median(v.times),
+                        *std::min_element(v.times.begin(), v.times.end()), median(v.cpuTimes));
+        std::printf("(%d frames each, interleaved; wall-clock ms per frame including glFinish; CPU ms: all threads\n"
+                    " of the process, which other load on the machine inflates less; first frame includes shader\n"
+                    " generation, compile and llvmpipe JIT)\n", frames);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "neumip-bench: %s\n", e.what());
         return 1;
