@@ -13,7 +13,10 @@ const ImVec4 kErrorColour(1.0f, 0.45f, 0.4f, 1.0f);
 
 void materialSection(ViewerState& state, const PanelInfo& info, PanelActions& actions) {
     const std::string current = info.material ? state.shot.material.filename().string() : "(none)";
-    if (ImGui::BeginCombo("material", current.c_str())) {
+    const ImGuiStyle& style = ImGui::GetStyle();
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize("rescan").x - 2.0f * style.FramePadding.x -
+                            style.ItemSpacing.x);
+    if (ImGui::BeginCombo("##material", current.c_str())) {
         for (size_t k = 0; k < state.materials.size(); ++k) {
             const std::string name = state.materials[k].filename().string();
             const bool selected = state.materials[k] == state.shot.material;
@@ -26,8 +29,8 @@ void materialSection(ViewerState& state, const PanelInfo& info, PanelActions& ac
     if (ImGui::Button("rescan")) actions.rescan = true;
     if (info.material) {
         const Material& m = *info.material;
-        ImGui::TextDisabled("%dx%d texels, %d levels, %d channels, offset: %s", m.pyramid.resolution, m.pyramid.resolution,
-                            m.pyramid.levelCount(), m.pyramid.channels, m.offset ? "yes" : "no");
+        ImGui::TextDisabled("%d² texels, %d levels, %d channels%s", m.pyramid.resolution, m.pyramid.levelCount(),
+                            m.pyramid.channels, m.offset ? ", offset" : "");
     }
     if (!info.materialError.empty()) {
         ImGui::PushTextWrapPos(0.0f);
@@ -128,9 +131,10 @@ void cameraSection(ViewerState& state, PanelActions& actions) {
 }
 
 void statsSection(const PanelInfo& info) {
-    ImGui::Text("%.2f ms/frame GPU (material pass, GL timer query)", info.gpuMs);
-    ImGui::Text("%.2f ms between frames, %.1f fps", info.frameMs, info.frameMs > 0.0 ? 1000.0 / info.frameMs : 0.0);
-    ImGui::Text("first frame %.0f ms after launch; render %dx%d", info.firstFrameMs, info.renderWidth, info.renderHeight);
+    ImGui::Text("material pass %.2f ms (GL timer query)", info.gpuMs);
+    ImGui::Text("%.2f ms/frame, %.1f fps", info.frameMs, info.frameMs > 0.0 ? 1000.0 / info.frameMs : 0.0);
+    ImGui::Text("first frame %.0f ms after launch", info.firstFrameMs);
+    ImGui::Text("render %dx%d", info.renderWidth, info.renderHeight);
     ImGui::PushTextWrapPos(0.0f);
     ImGui::TextDisabled("%s | %s | %s", info.backend.c_str(), info.glRenderer.c_str(), info.glVersion.c_str());
     ImGui::PopTextWrapPos();
@@ -142,7 +146,7 @@ PanelActions drawPanel(ViewerState& state, const PanelInfo& info) {
     PanelActions actions;
     const float scale = ImGui::GetIO().FontGlobalScale * ImGui::GetFontSize() / 13.0f;
     ImGui::SetNextWindowPos(ImVec2(10.0f, 10.0f), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(390.0f * scale, 0.0f), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(350.0f * scale, 0.0f), ImGuiCond_FirstUseEver);
     ImGui::Begin("neumip-view");
     materialSection(state, info, actions);
     if (ImGui::CollapsingHeader("mesh", ImGuiTreeNodeFlags_DefaultOpen)) meshSection(state, info);

@@ -36,7 +36,8 @@ using Clock = std::chrono::steady_clock;
 
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
-// The view without a scene file: the sphere three units away, lit from the upper left front.
+// The view without a scene file: the sphere, small enough to clear the panel, lit from the upper
+// left front.
 Shot defaultShot(int width, int height) {
     Shot s;
     s.name = "neumip-view";
@@ -44,7 +45,7 @@ Shot defaultShot(int width, int height) {
     s.width = width;
     s.height = height;
     s.uvScale = {4.0f, 2.0f};  // the sphere's u runs round the equator (2π), v pole to pole (π): square periods
-    s.camera.position = {0.0f, 1.0f, 3.0f};
+    s.camera.position = {0.0f, 1.1f, 3.6f};
     s.light.direction = glm::normalize(glm::vec3(-0.4f, 0.8f, 0.45f));
     return s;
 }
