@@ -3,6 +3,10 @@
 
   plot_training.py LOG.csv OUT.png [--title TITLE]       one run: loss + PSNR per level
   plot_training.py --combined OUT.png A.csv B.csv ...    several runs: mean PSNR over time
+  plot_training.py --table M.neumip ...                   Markdown table of the materials'
+                                                          validation PSNR per level and time
+  plot_training.py --time-to-quality A.csv ...            minutes to reach within 0.5 / 1 dB
+                                                          of the final watched PSNR
 
 Uses Debian's python3-matplotlib (run it with /usr/bin/python3).
 """
@@ -64,13 +68,55 @@ def plot_combined(out, logs):
     fig.savefig(out, dpi=90)
 
 
+def table(materials):
+    import json
+    rows = []
+    levels = 0
+    for folder in materials:
+        with open(os.path.join(folder, "material.json")) as f:
+            m = json.load(f)
+        t = m.get("training") or {}
+        psnr = t.get("validation", {}).get("psnr_db", [])
+        levels = max(levels, len(psnr))
+        rows.append((m["name"], "yes" if m.get("offset") else "no", t.get("loss", "?"), psnr,
+                     t.get("training_seconds", 0) / 60, t.get("iterations", 0), t.get("samples", 0)))
+    head = "| material | offset | loss | " + " | ".join(f"L{s}" for s in range(levels)) + \
+           " | mean | minutes | steps | samples |"
+    print(head)
+    print("|" + "---|" * (head.count("|") - 1))
+    for name, off, loss, psnr, minutes_, steps, samples in rows:
+        cells = " | ".join(f"{p:.2f}" for p in psnr)
+        mean = sum(psnr) / len(psnr) if psnr else 0
+        print(f"| {name} | {off} | {loss} | {cells} | {mean:.2f} | {minutes_:.1f} | {steps} | {samples / 1e6:.0f} M |")
+
+
+def time_to_quality(logs):
+    print("| run | final watched PSNR (dB) | min to within 1 dB | min to within 0.5 dB |")
+    print("|---|---|---|---|")
+    for log in logs:
+        rows, _ = read_log(log)
+        t = minutes(rows)
+        p = [float(r["val_psnr_mean"]) for r in rows]
+        final = p[-1]
+
+        def reach(margin):
+            return next(x for x, v in zip(t, p) if v >= final - margin)
+        print(f"| {os.path.splitext(os.path.basename(log))[0]} | {final:.2f} | {reach(1.0):.1f} | {reach(0.5):.1f} |")
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--combined", metavar="OUT.png")
+    p.add_argument("--table", action="store_true")
+    p.add_argument("--time-to-quality", action="store_true")
     p.add_argument("--title")
     p.add_argument("files", nargs="+")
     a = p.parse_args()
-    if a.combined:
+    if a.table:
+        table(a.files)
+    elif a.time_to_quality:
+        time_to_quality(a.files)
+    elif a.combined:
         plot_combined(a.combined, a.files)
     else:
         if len(a.files) != 2:

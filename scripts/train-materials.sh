@@ -14,7 +14,7 @@ TRAIN="$BUILD/train/neumip-train"
 
 # The shipped configuration: 256² pyramid, 8 levels, 7 channels, 4 x 25 networks (defaults).
 COMMON="--resolution 256 --base-radius 0.5 --levels 8 --channels 7 --seed 1 --threads $THREADS"
-COMMON+=" --iterations 14000 --batch 16384 --lr 3e-3 --final-lr 3e-4 --max-minutes 11"
+COMMON+=" --iterations 30000 --batch 16384 --lr 3e-3 --final-lr 3e-4 --max-minutes 10"
 
 declare -A DATASET=([cliff]=cliff [specular]=specular [wool]=wool [wool_twisted]=wool_twisted
                     [wool_twisted_nooffset]=wool_twisted)
@@ -22,10 +22,10 @@ declare -A EXTRA=([cliff]="" [specular]="--loss mse+l1" [wool]="" [wool_twisted]
                   [wool_twisted_nooffset]="--no-offset")
 declare -A DESCRIPTION=(
   [cliff]="Layered cliff rock heightfield, trained from the reference renderer (full NeuMIP model)"
-  [specular]="Glossy embossed metal, trained with MSE + 0.1 L1 (full NeuMIP model)"
-  [wool]="Woven wool yarn, trained from the reference renderer (full NeuMIP model)"
-  [wool_twisted]="Twisted woven wool yarn, trained from the reference renderer (full NeuMIP model)"
-  [wool_twisted_nooffset]="Twisted woven wool without the neural offset (the paper's baseline neural MBTF)")
+  [specular]="Smooth bumps of polished copper, trained with MSE + 0.1 L1 (full NeuMIP model)"
+  [wool]="Plain weave of straight red and cream yarns (full NeuMIP model)"
+  [wool_twisted]="Plain weave of three-ply twisted yarns: deep relief and parallax (full NeuMIP model)"
+  [wool_twisted_nooffset]="Twisted-yarn weave without the neural offset (the paper's baseline neural MBTF)")
 
 names=("$@")
 [ ${#names[@]} -gt 0 ] || names=(cliff specular wool wool_twisted wool_twisted_nooffset)

@@ -97,7 +97,8 @@ Dataset readDataset(const std::filesystem::path& folder) {
     }
 }
 
-DatasetTargets buildTargets(const Dataset& dataset, int levels, int threads) {
+DatasetTargets buildTargets(const Dataset& dataset, int levels, int threads, const PeriodicBlur& blurIn) {
+    const PeriodicBlur blur = blurIn ? blurIn : PeriodicBlur(periodicGaussianBlur);
     const int R = dataset.resolution;
     if ((R >> (levels - 1)) < 1)
         throw DatasetError(fmt::format("{}: {} levels need a resolution of at least {} (dataset: {})",
@@ -135,7 +136,7 @@ DatasetTargets buildTargets(const Dataset& dataset, int levels, int threads) {
                 auto [split, index] = slot[k];
                 for (int s = 0; s < levels; ++s) {
                     const double sigma = dataset.baseRadius * std::ldexp(1.0, s);
-                    const Image level = periodicGaussianBlur(image, extraBlurSigma(sigma, dataset.baseRadius));
+                    const Image level = blur(image, extraBlurSigma(sigma, dataset.baseRadius));
                     for (int r = 0; r < R; ++r)
                         for (int i = 0; i < R; ++i) {
                             float* out = const_cast<float*>(split->at(index, s, r, i));

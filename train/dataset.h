@@ -3,12 +3,15 @@
 // direction pair and pyramid level s, the σ0 image blurred to σ_s = σ0 · 2^s (docs/conventions.md,
 // "Dataset levels").
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
+
+#include "imaging/image.h"
 
 namespace neumip::train {
 
@@ -52,7 +55,11 @@ struct DatasetTargets {
     LevelTargets train, validation;
 };
 
+// The periodic Gaussian blur used for the levels: imaging's periodicGaussianBlur, or an equal
+// faster one (train/target_blur.h).
+using PeriodicBlur = std::function<Image(const Image&, double sigma)>;
+
 // Reads every image (checking size and values) and blurs it to each level, on `threads` threads.
-DatasetTargets buildTargets(const Dataset& dataset, int levels, int threads);
+DatasetTargets buildTargets(const Dataset& dataset, int levels, int threads, const PeriodicBlur& blur = {});
 
 }  // namespace neumip::train

@@ -69,7 +69,11 @@ int main(int argc, char** argv) {
     o.loss = loss == "l1" ? Loss::L1 : Loss::MseL1;
     o.requiredResolution = resolution;
     o.requiredBaseRadius = baseRadius;
-    for (int k = 0; k < argc; ++k) o.commandLine += (k ? " " : "") + std::string(argv[k]);
+    for (int k = 0; k < argc; ++k) {
+        const std::string arg = argv[k];
+        const bool quote = arg.empty() || arg.find_first_of(" \t'\"()") != std::string::npos;
+        o.commandLine += (k ? " " : "") + (quote ? "'" + arg + "'" : arg);
+    }
     try {
         if (bench) {
             if (resolution) o.model.resolution = *resolution;

@@ -19,6 +19,7 @@
 #include "train/dataset.h"
 #include "train/model.h"
 #include "train/progress.h"
+#include "train/target_blur.h"
 #include "train/threads.h"
 
 namespace neumip::train {
@@ -190,7 +191,7 @@ TrainResult train(const TrainOptions& optionsIn) {
     const auto prepStart = Clock::now();
     say(fmt::format("{}: {} pairs at {}x{}, sigma0 {}; building {} level targets", dataset.folder.string(),
                     dataset.pairs.size(), dataset.resolution, dataset.resolution, dataset.baseRadius, L));
-    const DatasetTargets targets = buildTargets(dataset, L, std::max(1, o.threads));
+    const DatasetTargets targets = buildTargets(dataset, L, std::max(1, o.threads), circulantPeriodicBlur);
     say(fmt::format("targets ready in {:.1f} s: {} train, {} validation pairs", secondsSince(prepStart),
                     targets.train.pairCount(), targets.validation.pairCount()));
 
