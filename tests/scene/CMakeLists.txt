@@ -1,0 +1,3 @@
+add_executable(scene_tests scene_test.cpp)
+target_link_libraries(scene_tests PRIVATE neumip_scene neumip_meshes neumip_model GTest::gtest_main)
+gtest_discover_tests(scene_tests DISCOVERY_TIMEOUT 60)
