@@ -4,3 +4,5 @@ foreach(name shading_test shadow_test periodicity_test footprint_blur_test deter
   target_link_libraries(reference_${name} PRIVATE neumip_reference_lib GTest::gtest_main)
   gtest_discover_tests(reference_${name} DISCOVERY_TIMEOUT 30)
 endforeach()
+# The shipped material sources, for the tests that check them.
+target_compile_definitions(reference_periodicity_test PRIVATE NEUMIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

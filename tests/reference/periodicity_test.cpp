@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "reference/footprint_image.h"
+#include "reference/source.h"
 #include "test_sources.h"
 
 namespace neumip::reference {
@@ -106,6 +107,47 @@ TEST(Periodicity, GrazingViewSeesTheNeighbouringPeriod) {
         const Image image = renderFootprintImage(scene, source, {0, 0, 1}, wo, s);
         for (int r = 0; r < s.resolution; ++r)
             for (int i = 0; i < s.resolution; ++i) EXPECT_GT(image.at(i, r, 1), 0.0f) << i << ", " << r << " azimuth " << azimuth;
+    }
+}
+
+// Rays parallel to a cell edge at ±δ from it (the worst case: each stays in its own cell all
+// the way) see the same surface, for every shipped source.
+int jumpsAcross(const PeriodicScene& scene, const MaterialSource& source, bool edgeAlongV, float edge, int rays) {
+    constexpr float kDelta = 1e-6f;  // 16 float ulps at 1: far below any feature
+    const PatchLight light = PatchLight::directional(glm::normalize(glm::vec3(0.5f, -0.4f, 0.8f)));
+    Random random(11);
+    int jumps = 0;
+    for (int k = 0; k < rays; ++k) {
+        const float along = random.uniform(), phi = 2.0f * kPi * random.uniform(), r = 0.95f * std::sqrt(random.uniform());
+        // Direction in the plane of the edge: no component across it.
+        const glm::vec3 d = edgeAlongV ? glm::vec3(0.0f, r * std::cos(phi), -std::sqrt(1.0f - r * r * std::cos(phi) * std::cos(phi)))
+                                       : glm::vec3(r * std::cos(phi), 0.0f, -std::sqrt(1.0f - r * r * std::cos(phi) * std::cos(phi)));
+        float m[2];
+        for (int side = 0; side < 2; ++side) {
+            const float across = edge + (side == 0 ? -kDelta : kDelta);
+            const glm::vec3 origin = edgeAlongV ? glm::vec3(across, along, 0.0f) : glm::vec3(along, across, 0.0f);
+            Random unused(0);
+            RayCounter counter;
+            m[side] = tracePath(scene, source, origin, glm::normalize(d), light, 0, unused, counter).y;
+        }
+        if (std::abs(m[0] - m[1]) > 1e-3f) ++jumps;
+    }
+    return jumps;
+}
+
+TEST(Periodicity, ShippedSourcesAreContinuousAcrossCellEdges) {
+    for (const char* name : {"cliff", "specular", "wool", "wool_twisted"}) {
+        const MaterialSource source = loadSource(std::filesystem::path(NEUMIP_SOURCE_DIR) / "sources" / (std::string(name) + ".json"));
+        const PeriodicScene scene(source, 2);
+        constexpr int kRays = 500;
+        for (bool alongV : {true, false}) {
+            // The same statistic on an interior line counts the genuine silhouette and shadow
+            // edges that fall between the two rays; the cell edge must not add to it beyond
+            // 2 in 500 (both counts are expected below 1: δ is tiny).
+            const int interior = jumpsAcross(scene, source, alongV, 0.5f, kRays);
+            const int edge = jumpsAcross(scene, source, alongV, 1.0f, kRays);
+            EXPECT_LE(edge, interior + 2) << name << (alongV ? " edge along v" : " edge along u");
+        }
     }
 }
 
