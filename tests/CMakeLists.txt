@@ -1,6 +1,6 @@
 include(GoogleTest)
 # Each area keeps its tests in its own subfolder.
-foreach(area imaging material model scene render stability)
+foreach(area imaging material model scene render stability report)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

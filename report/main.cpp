@@ -1,0 +1,374 @@
+// neumip-report: error against run time. Renders the evaluation set (scenes/evaluation/) with
+// every variant of every material, measures each image against the reference renderer and
+// times the variants side by side in one process; writes report.md and results.csv
+// (docs/report.md). The plot is drawn from the CSV by report/plot.py.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "gl/context.h"
+#include "imaging/metrics.h"
+#include "imaging/periodic_blur.h"
+#include "material/material.h"
+#include "reference/scene_render.h"
+#include "render/renderer.h"
+#include "report/error_measures.h"
+#include "report/reference_cache.h"
+#include "report/shot_level.h"
+
+using namespace neumip;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct MaterialEntry {
+    std::string name;
+    fs::path folder;
+    Material material;
+    std::string panel;  // the material source's stem: materials from one source share a panel
+    std::unique_ptr<Renderer> half, full;
+};
+
+struct Variant {
+    MaterialEntry* material = nullptr;  // null: the trivial-shader floor
+    std::string name;
+    Renderer* renderer = nullptr;
+    ShaderOptions options;
+    bool offset = true;
+    std::vector<ErrorMeasures> views;   // per evaluation view
+    std::vector<ErrorMeasures> levels;  // per pyramid level, mean over the flat direction pairs
+    std::vector<Image> images;          // the view renders (kept for half vs float)
+    std::vector<std::vector<Image>> levelImages;  // [pair][level]
+    std::vector<double> wall, cpu;
+};
+
+double processCpuMs() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
+double median(std::vector<double> v) {
+    if (v.empty()) return std::nan("");
+    std::sort(v.begin(), v.end());
+    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+ErrorMeasures mean(const std::vector<ErrorMeasures>& v) {
+    ErrorMeasures m;
+    for (const ErrorMeasures& e : v) {
+        m.psnrLinear += e.psnrLinear / v.size();
+        m.psnrSrgb += e.psnrSrgb / v.size();
+        m.ssim += e.ssim / v.size();
+    }
+    return m;
+}
+
+Image render(Renderer& renderer, const Shot& shot, const ShaderOptions& options) {
+    renderer.draw(shot, options);
+    return renderer.readback();
+}
+
+std::string csvField(double v) { return std::isfinite(v) ? fmt::format("{:.4f}", v) : ""; }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"Error against run time of the NeuMIP renderer's variants (docs/report.md)."};
+    std::vector<std::string> materialFolders;
+    std::string viewsFile = "scenes/evaluation/plane_views.json", flatFile = "scenes/evaluation/flat_levels.json";
+    std::string outFolder = "report", cacheFolder = "report/cache", backend = "osmesa", timingView = "tilt45_L45";
+    ReferenceSettings ref;
+    ref.binary = NEUMIP_REFERENCE;
+    ref.rendererCode = fs::path(NEUMIP_SOURCE_DIR) / "reference";
+    int frames = 11, warmup = 2, timingSize = 512;
+    bool noiseFloor = true;
+    app.add_option("--materials", materialFolders, "trained material folders (default: every materials/*.neumip)");
+    app.add_option("--views", viewsFile, "evaluation views (plane, orthographic)")->check(CLI::ExistingFile);
+    app.add_option("--flat", flatFile, "flat direction pairs for the per-level error")->check(CLI::ExistingFile);
+    app.add_option("--out", outFolder, "where report.md and results.csv go");
+    app.add_option("--cache", cacheFolder, "reference render cache");
+    app.add_option("--reference", ref.binary, "neumip-reference binary");
+    app.add_option("--spp", ref.spp, "reference paths per pixel")->check(CLI::Range(1, 1 << 16));
+    app.add_option("--bounces", ref.bounces, "reference indirect bounces (the datasets use 1)");
+    app.add_option("--threads", ref.threads, "reference threads");
+    app.add_flag("!--no-noise-floor", noiseFloor, "skip the second-seed reference renders");
+    app.add_option("--frames", frames, "timed frames per variant (median)")->check(CLI::Range(10, 1000));
+    app.add_option("--warmup", warmup, "untimed frames per variant after the first");
+    app.add_option("--timing-size", timingSize, "image size of the timed frames");
+    app.add_option("--timing-view", timingView, "evaluation view that is timed");
+    app.add_option("--backend", backend, "GL back end")->check(CLI::IsMember({"auto", "egl", "osmesa"}));
+    CLI11_PARSE(app, argc, argv);
+    const auto runStart = std::chrono::steady_clock::now();
+    setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);  // every run compiles alike
+
+    try {
+        if (materialFolders.empty()) {
+            for (const auto& e : fs::directory_iterator("materials"))
+                if (e.path().extension() == ".neumip" && fs::exists(e.path() / "material.json")) materialFolders.push_back(e.path().string());
+            std::sort(materialFolders.begin(), materialFolders.end());
+        }
+        if (materialFolders.empty()) throw std::runtime_error("no trained materials (materials/*.neumip)");
+        ref.folder = cacheFolder;
+        ReferenceCache cache(ref);
+        const std::vector<Shot> views = loadScene(viewsFile), flats = loadScene(flatFile);
+
+        auto context = gl::createContext(gl::parseBackend(backend));
+        const std::string glName = fmt::format("{} ({}, {})", context->renderer(), context->backendName(), context->version());
+        std::fprintf(stderr, "%s\n", glName.c_str());
+
+        std::vector<std::unique_ptr<MaterialEntry>> materials;
+        for (const std::string& folder : materialFolders) {
+            auto m = std::make_unique<MaterialEntry>();
+            m->folder = folder;
+            m->material = loadMaterial(folder);
+            m->name = m->material.name;
+            m->panel = reference::resolveSourcePath(folder).stem().string();
+            m->half = std::make_unique<Renderer>(*context);
+            m->half->setMaterial(m->material, LatentPrecision::Half);
+            m->full = std::make_unique<Renderer>(*context);
+            m->full->setMaterial(m->material, LatentPrecision::Float);
+            materials.push_back(std::move(m));
+        }
+
+        // Variants. Error images use the specialised shader without folded scene constants, so one
+        // program serves every view (folding changes only where constants are computed); the timed
+        // frames fold them, as captures do.
+        std::vector<Variant> variants;
+        for (auto& m : materials) {
+            variants.push_back({m.get(), "NeuMIP", m->half.get(), {}});
+            variants.push_back({m.get(), "float latents", m->full.get(), {}});
+            variants.push_back({m.get(), "general shader", m->half.get(), {.specialise = false}});
+            if (m->material.offset) variants.push_back({m.get(), "offset off", m->half.get(), {}, false});
+        }
+
+        // References: per view (seed 1, and seed 2 for the noise floor) and per flat pair.
+        std::map<std::string, std::vector<Image>> viewRef, viewRef2, flatRef;  // by panel
+        std::map<std::string, std::vector<ErrorMeasures>> noise;
+        for (auto& m : materials) {
+            if (viewRef.count(m->panel)) continue;
+            for (const Shot& v : views) {
+                Shot s = v;
+                s.material = m->folder;
+                viewRef[m->panel].push_back(cache.render(s, 1));
+                if (noiseFloor) {
+                    viewRef2[m->panel].push_back(cache.render(s, 2));
+                    noise[m->panel].push_back(measureError(viewRef2[m->panel].back(), viewRef[m->panel].back(), s.exposure));
+                }
+            }
+            for (const Shot& f : flats) {
+                Shot s = f;
+                s.material = m->folder;
+                s.level = 0.0f;
+                s.width = s.height = m->material.pyramid.resolution;  // flat: one pixel per level-0 texel
+                flatRef[m->panel].push_back(cache.render(s, 1));
+            }
+        }
+
+        // Errors.
+        for (Variant& v : variants) {
+            const MaterialEntry& m = *v.material;
+            for (size_t k = 0; k < views.size(); ++k) {
+                Shot s = views[k];
+                s.material = m.folder;
+                s.offset = v.offset;
+                v.images.push_back(render(*v.renderer, s, v.options));
+                v.views.push_back(measureError(v.images.back(), viewRef[m.panel][k], s.exposure));
+            }
+            const int levels = m.material.pyramid.levelCount();
+            v.levels.assign(levels, {});
+            for (size_t p = 0; p < flats.size(); ++p) {
+                v.levelImages.emplace_back();
+                for (int l = 0; l < levels; ++l) {
+                    Shot s = flats[p];
+                    s.material = m.folder;
+                    s.offset = v.offset;
+                    s.level = float(l);
+                    v.levelImages.back().push_back(render(*v.renderer, s, v.options));
+                    // The reference at level l: the σ0 image blurred to σ_l = σ0 2^l (docs/conventions.md, "Dataset levels").
+                    const double sigma0 = m.material.baseRadius;
+                    const Image target = periodicGaussianBlur(flatRef[m.panel][p], extraBlurSigma(sigma0 * std::exp2(l), sigma0));
+                    const ErrorMeasures e = measureError(v.levelImages.back().back(), target, s.exposure);
+                    v.levels[l].psnrLinear += e.psnrLinear / flats.size();
+                    v.levels[l].psnrSrgb += e.psnrSrgb / flats.size();
+                    v.levels[l].ssim += e.ssim / flats.size();
+                }
+            }
+            std::fprintf(stderr, "error %s / %s: %.2f dB linear\n", m.name.c_str(), v.name.c_str(), mean(v.views).psnrLinear);
+        }
+
+        // Half against float latents: the worst pixel and the worst image over views and levels.
+        double worstAbs = 0.0, worstPsnr = INFINITY;
+        std::string worstAbsWhere, worstPsnrWhere;
+        for (size_t a = 0; a < variants.size(); ++a) {
+            if (variants[a].name != "NeuMIP") continue;
+            const Variant& h = variants[a];
+            const Variant& f = variants[a + 1];  // "float latents" follows "NeuMIP"
+            auto compare = [&](const Image& x, const Image& y, const std::string& where) {
+                const double d = maxAbsDifference(x, y), p = psnr(x, y, 1.0);
+                if (d > worstAbs) worstAbs = d, worstAbsWhere = where;
+                if (p < worstPsnr) worstPsnr = p, worstPsnrWhere = where;
+            };
+            for (size_t k = 0; k < views.size(); ++k) compare(h.images[k], f.images[k], h.material->name + " " + views[k].name);
+            for (size_t p = 0; p < flats.size(); ++p)
+                for (size_t l = 0; l < h.levelImages[p].size(); ++l)
+                    compare(h.levelImages[p][l], f.levelImages[p][l], fmt::format("{} {} level {}", h.material->name, flats[p].name, l));
+        }
+
+        // Timing: the chosen view at timingSize², every variant interleaved, plus the floor.
+        const auto timed = std::find_if(views.begin(), views.end(), [&](const Shot& s) { return s.name == timingView; });
+        if (timed == views.end()) throw std::runtime_error("--timing-view " + timingView + ": no such view");
+        Variant floor{nullptr, "trivial shader", materials.front()->half.get(), {}};
+        std::vector<Variant*> clocked;
+        for (Variant& v : variants) clocked.push_back(&v);
+        clocked.push_back(&floor);
+        auto timingShot = [&](const Variant& v) {
+            Shot s = *timed;
+            s.material = v.material ? v.material->folder : materials.front()->folder;
+            s.width = s.height = timingSize;
+            s.offset = v.offset;
+            if (!v.material) s.view = ShotView::Constant;
+            return s;
+        };
+        auto timingOptions = [](const Variant& v) {
+            ShaderOptions o = v.options;
+            o.foldSceneConstants = o.specialise;
+            return o;
+        };
+        for (Variant* v : clocked) {
+            const Shot s = timingShot(*v);
+            for (int k = 0; k <= warmup; ++k) v->renderer->draw(s, timingOptions(*v));  // the first compiles
+        }
+        for (int k = 0; k < frames; ++k)
+            for (Variant* v : clocked) {
+                const Shot s = timingShot(*v);
+                const double cpu0 = processCpuMs();
+                v->wall.push_back(v->renderer->draw(s, timingOptions(*v)));
+                v->cpu.push_back(processCpuMs() - cpu0);
+            }
+        const double floorMs = median(floor.wall), floorCpu = median(floor.cpu);
+
+        // CSV: one row per (variant, view), per (variant, level) and the per-variant means.
+        fs::create_directories(outFolder);
+        std::ofstream csv(fs::path(outFolder) / "results.csv");
+        csv << "panel,material,variant,row,view,tilt_deg,texels_per_pixel,level,psnr_linear_db,psnr_srgb_db,ssim,ms_per_frame,cpu_ms_per_frame\n";
+        auto row = [&](const std::string& panel, const std::string& material, const std::string& variant, const std::string& kind,
+                       const std::string& view, double tilt, double rho, double level, const ErrorMeasures& e, double ms, double cpu) {
+            csv << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", panel, material, variant, kind, view, csvField(tilt), csvField(rho),
+                               csvField(level), csvField(e.psnrLinear), csvField(e.psnrSrgb), csvField(e.ssim), csvField(ms), csvField(cpu));
+        };
+        const double nan = std::nan("");
+        for (const Variant& v : variants) {
+            const MaterialEntry& m = *v.material;
+            const double ms = median(v.wall), cpu = median(v.cpu);
+            row(m.panel, m.name, v.name, "mean", "all views", nan, nan, nan, mean(v.views), ms, cpu);
+            for (size_t k = 0; k < views.size(); ++k) {
+                Shot s = views[k];
+                row(m.panel, m.name, v.name, "view", s.name, planeTiltDegrees(s), planeTexelsPerPixel(s, m.material.pyramid.resolution),
+                    planeShotLevel(s, m.material), v.views[k], nan, nan);
+            }
+            for (size_t l = 0; l < v.levels.size(); ++l)
+                row(m.panel, m.name, v.name, "level", "flat pairs", nan, std::exp2(double(l)), double(l), v.levels[l], nan, nan);
+        }
+        for (const auto& [panel, n] : noise) {
+            row(panel, "reference", "reference, 2nd seed", "mean", "all views", nan, nan, nan, mean(n), nan, nan);
+            for (size_t k = 0; k < views.size(); ++k) row(panel, "reference", "reference, 2nd seed", "view", views[k].name, planeTiltDegrees(views[k]), nan, nan, n[k], nan, nan);
+        }
+        row("", "", "trivial shader", "floor", "", nan, nan, nan, {nan, nan, nan}, floorMs, floorCpu);
+        csv.close();
+
+        // Markdown.
+        const double runSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - runStart).count();
+        std::ofstream md(fs::path(outFolder) / "report.md");
+        md << "# Error against run time\n\n"
+           << "Generated by `scripts/make-report.sh` (`neumip-report`, docs/report.md); every number below is in `results.csv`.\n\n"
+           << fmt::format("- GL: {}\n", glName)
+           << fmt::format("- Reference: `neumip-reference render`, {} paths per pixel, {} indirect bounce(s); {} renders made, {} taken from the cache "
+                          "({:.0f} s rendering)\n", ref.spp, ref.bounces, cache.rendered(), cache.reused(), cache.renderSeconds())
+           << fmt::format("- Error: {} plane views at {}x{} (`{}`), per-level error on {} flat direction pairs (`{}`)\n", views.size(),
+                          views.front().width, views.front().height, viewsFile, flats.size(), flatFile)
+           << fmt::format("- Run time: median wall-clock ms/frame (glFinish included) over {} interleaved frames at {}², view `{}`, "
+                          "scene constants folded; CPU: process CPU ms/frame (all llvmpipe threads)\n", frames, timingSize, timingView)
+           << fmt::format("- `neumip-report` ran {:.0f} s\n\n", runSeconds)
+           << "![error against run time](error_vs_time.png)\n\n"
+           << "## Variants: mean over the views\n\n"
+           << "PSNR in dB (linear radiance, peak 1; tone-mapped sRGB), SSIM on tone-mapped sRGB; means of the per-view values; "
+              "`worst` is the lowest linear PSNR of any view.\n\n"
+           << "| material | variant | ms/frame | CPU ms | PSNR linear | PSNR sRGB | SSIM | worst view (linear) |\n|---|---|---:|---:|---:|---:|---:|---|\n";
+        for (const Variant& v : variants) {
+            const ErrorMeasures e = mean(v.views);
+            const auto w = std::min_element(v.views.begin(), v.views.end(), [](auto& a, auto& b) { return a.psnrLinear < b.psnrLinear; });
+            md << fmt::format("| {} | {} | {:.1f} | {:.1f} | {:.2f} | {:.2f} | {:.4f} | {:.2f} ({}) |\n", v.material->name, v.name, median(v.wall),
+                              median(v.cpu), e.psnrLinear, e.psnrSrgb, e.ssim, w->psnrLinear, views[w - v.views.begin()].name);
+        }
+        for (const auto& [panel, n] : noise) {
+            const ErrorMeasures e = mean(n);
+            md << fmt::format("| {} (source) | reference, 2nd seed | | | {:.2f} | {:.2f} | {:.4f} | |\n", panel, e.psnrLinear, e.psnrSrgb, e.ssim);
+        }
+        md << fmt::format("| | trivial shader (floor) | {:.1f} | {:.1f} | | | | |\n\n", floorMs, floorCpu);
+        md << "`reference, 2nd seed` is a second reference render (other seed) measured against the first: the Monte Carlo noise of "
+              "the references. A noise-free perfect method would score about 3 dB higher in linear PSNR than this row.\n\n";
+        md << fmt::format("**Half-float against float latents** (every view and level of every material): largest difference of any pixel "
+                          "{:.3g} (linear radiance, {}); lowest PSNR between the two images {:.1f} dB ({}).\n\n", worstAbs, worstAbsWhere,
+                          worstPsnr, worstPsnrWhere);
+
+        md << "## Per view: linear PSNR (dB) of the full model, the model without offset, and the reference noise\n\n";
+        md << "| view | tilt ° | texels/pixel | GL level |";
+        for (const Variant& v : variants)
+            if (v.name == "NeuMIP" || v.name == "offset off") md << " " << v.material->name << (v.name == "NeuMIP" ? "" : " (offset off)") << " |";
+        for (const auto& [panel, n] : noise) md << " " << panel << " 2nd seed |";
+        md << "\n|---|---:|---:|---:|";
+        for (const Variant& v : variants)
+            if (v.name == "NeuMIP" || v.name == "offset off") md << "---:|";
+        for (size_t k = 0; k < noise.size(); ++k) md << "---:|";
+        md << "\n";
+        const Material& first = materials.front()->material;
+        for (size_t k = 0; k < views.size(); ++k) {
+            md << fmt::format("| {} | {:.0f} | {:.3g} | {:.2f} |", views[k].name, planeTiltDegrees(views[k]),
+                              planeTexelsPerPixel(views[k], first.pyramid.resolution), planeShotLevel(views[k], first));
+            for (const Variant& v : variants)
+                if (v.name == "NeuMIP" || v.name == "offset off") md << fmt::format(" {:.2f} |", v.views[k].psnrLinear);
+            for (const auto& [panel, n] : noise) md << fmt::format(" {:.2f} |", n[k].psnrLinear);
+            md << "\n";
+        }
+        md << fmt::format("\n(texels/pixel and level for a {}-texel pyramid of {} levels; every shipped material has that size.)\n\n",
+                          first.pyramid.resolution, first.pyramid.levelCount());
+
+        md << "## Per pyramid level: flat renders against the blurred σ0 reference, linear PSNR (dB), mean over the pairs\n\n";
+        md << "| level | σ (texels) |";
+        size_t maxLevels = 0;
+        for (const Variant& v : variants)
+            if (v.name == "NeuMIP" || v.name == "offset off") {
+                md << " " << v.material->name << (v.name == "NeuMIP" ? "" : " (offset off)") << " |";
+                maxLevels = std::max(maxLevels, v.levels.size());
+            }
+        md << "\n|---:|---:|";
+        for (const Variant& v : variants)
+            if (v.name == "NeuMIP" || v.name == "offset off") md << "---:|";
+        md << "\n";
+        for (size_t l = 0; l < maxLevels; ++l) {
+            md << fmt::format("| {} | {:g} |", l, first.baseRadius * std::exp2(double(l)));
+            for (const Variant& v : variants)
+                if (v.name == "NeuMIP" || v.name == "offset off") md << (l < v.levels.size() ? fmt::format(" {:.2f} |", v.levels[l].psnrLinear) : " |");
+            md << "\n";
+        }
+        md << "\n";
+        std::fprintf(stderr, "wrote %s/report.md and results.csv (%.0f s; %d references rendered, %d cached)\n", outFolder.c_str(), runSeconds,
+                     cache.rendered(), cache.reused());
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "neumip-report: %s\n", e.what());
+        return 1;
+    }
+    return 0;
+}
