@@ -7,7 +7,7 @@
 #   scripts/make-datasets.sh wool cliff      # only these
 #
 # Environment: BUILD (default build-ref) holds bin neumip-reference; THREADS (default 2).
-# The output is the same byte for byte for any THREADS.
+# The data (dataset.json, image pixels) is the same bit for bit for any THREADS.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${BUILD:-build-ref}

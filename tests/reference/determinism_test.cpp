@@ -1,4 +1,7 @@
-// Same seed, same bytes, whatever the number of threads; another seed changes the data.
+// Same seed, same bytes, whatever the number of threads; another seed changes the data. Images
+// are compared by their decoded float bits: OpenImageIO stamps each EXR file with the time it
+// was written (capDate), which is not part of the data.
+#include <cstring>
 #include <fstream>
 #include <iterator>
 
@@ -13,6 +16,13 @@ namespace {
 std::string bytes(const std::filesystem::path& file) {
     std::ifstream in(file, std::ios::binary);
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::string pixelBytes(const std::filesystem::path& file) {
+    const Image image = readImage(file);
+    std::string out(image.pixels.size() * sizeof(float), '\0');
+    std::memcpy(out.data(), image.pixels.data(), out.size());
+    return out;
 }
 
 TEST(Determinism, SameSeedSameBytes) {
@@ -39,10 +49,10 @@ TEST(Determinism, SameSeedSameBytes) {
     EXPECT_EQ(bytes(dir / "a/dataset.json"), bytes(dir / "b/dataset.json"));
     EXPECT_NE(bytes(dir / "a/dataset.json"), bytes(dir / "c/dataset.json"));
     for (const char* image : {"images/0000.exr", "images/0002.exr", "images/0003.exr"}) {
-        const std::string a = bytes(dir / "a" / image);
+        const std::string a = pixelBytes(dir / "a" / image);
         ASSERT_FALSE(a.empty()) << image;
-        EXPECT_EQ(a, bytes(dir / "b" / image)) << image;
-        EXPECT_NE(a, bytes(dir / "c" / image)) << image;
+        EXPECT_TRUE(a == pixelBytes(dir / "b" / image)) << image;  // EXPECT_TRUE: no dump of the bytes
+        EXPECT_TRUE(a != pixelBytes(dir / "c" / image)) << image;
     }
 }
 

@@ -59,7 +59,9 @@ TEST(Shading, BrdfReflectsAtMostTheIncidentEnergy) {
             const double standardError = std::sqrt(std::max(0.0, sumSquares / kSamples - mean * mean) / kSamples);
             // 4 standard errors: a false failure has probability < 1e-4 per case.
             EXPECT_LE(mean, 1.0 + 4.0 * standardError) << "ks " << p.specular << " α " << p.roughness << " cosθo " << cosO;
-            if (p.specular == 0.0f) EXPECT_NEAR(mean, 1.0, 1e-5);  // cosine sampling is exact for Lambert
+            if (p.specular == 0.0f) {
+                EXPECT_NEAR(mean, 1.0, 1e-5);  // cosine sampling is exact for Lambert
+            }
         }
 }
 
