@@ -67,9 +67,15 @@ Framebuffer::Framebuffer(const Api& api) : Object(api, 0) { api.GenFramebuffers(
 Framebuffer::~Framebuffer() {
     if (id_) api_->DeleteFramebuffers(1, &id_);
 }
-void Framebuffer::attachColor(const Texture2D& texture) {
+void Framebuffer::attachColor(const Texture2D& texture, int index) {
     api_->BindFramebuffer(GL_FRAMEBUFFER, id_);
-    api_->FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture.id(), 0);
+    api_->FramebufferTexture2D(GL_FRAMEBUFFER, GLenum(GL_COLOR_ATTACHMENT0 + index), GL_TEXTURE_2D, texture.id(), 0);
+}
+void Framebuffer::setDrawBuffers(int count) {
+    std::vector<GLenum> buffers;
+    for (int k = 0; k < count; ++k) buffers.push_back(GLenum(GL_COLOR_ATTACHMENT0 + k));
+    api_->BindFramebuffer(GL_FRAMEBUFFER, id_);
+    api_->DrawBuffers(GLsizei(buffers.size()), buffers.data());
 }
 void Framebuffer::attachDepth(const Renderbuffer& depth) {
     api_->BindFramebuffer(GL_FRAMEBUFFER, id_);

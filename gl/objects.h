@@ -65,7 +65,8 @@ public:
     explicit Framebuffer(const Api& api);
     Framebuffer(Framebuffer&&) = default;
     ~Framebuffer();
-    void attachColor(const Texture2D& texture);
+    void attachColor(const Texture2D& texture, int index = 0);
+    void setDrawBuffers(int count);  // color attachments 0 .. count-1
     void attachDepth(const Renderbuffer& depth);
     void requireComplete() const;  // throws std::runtime_error naming the status
 };

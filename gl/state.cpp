@@ -11,15 +11,21 @@ void applyDrawState(const Api& gl, const DrawState& s) {
     gl.Disable(GL_FRAMEBUFFER_SRGB);
     if (s.depthTest) {
         gl.Enable(GL_DEPTH_TEST);
-        gl.DepthFunc(GL_LESS);
+        gl.DepthFunc(s.depthFunc);
     } else {
         gl.Disable(GL_DEPTH_TEST);
     }
-    if (s.clear) {
-        gl.ClearColor(s.clearColor[0], s.clearColor[1], s.clearColor[2], s.clearColor[3]);
-        gl.ClearDepth(1.0);
-        gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    gl.DepthMask(s.depthWrite ? GL_TRUE : GL_FALSE);
+    GLbitfield clear = 0;
+    if (s.clearColor) {
+        gl.ClearColor(s.clearValue[0], s.clearValue[1], s.clearValue[2], s.clearValue[3]);
+        clear |= GL_COLOR_BUFFER_BIT;
     }
+    if (s.clearDepth) {
+        gl.ClearDepth(1.0);
+        clear |= GL_DEPTH_BUFFER_BIT;  // needs the depth mask on, which the line above set if wanted
+    }
+    if (clear) gl.Clear(clear);
 }
 
 void bindTextures(const Api& gl, std::initializer_list<const Texture2D*> textures) {

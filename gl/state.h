@@ -12,11 +12,14 @@ struct DrawState {
     int viewportWidth = 0;
     int viewportHeight = 0;
     bool depthTest = true;
-    bool clear = true;
-    float clearColor[4] = {0, 0, 0, 0};
+    GLenum depthFunc = GL_LESS;
+    bool depthWrite = true;
+    bool clearColor = true;
+    bool clearDepth = true;
+    float clearValue[4] = {0, 0, 0, 0};
 };
 
-// Applies the whole DrawState (and clears if asked); blending, culling, scissor and sRGB
+// Applies the whole DrawState (and clears what it asks); blending, culling, scissor and sRGB
 // conversion are always off in this renderer.
 void applyDrawState(const Api& gl, const DrawState& state);
 

@@ -1,16 +1,14 @@
-// NeuMIP fragment stage: frame -> directions -> footprint level -> neural offset -> pyramid
-// lookup -> decoder. The generated header before this file fixes what this scene needs
-// (FLAT, HAS_OFFSET, POINT_LIGHT, ORTHOGRAPHIC, VIEW_*, folded constants).
-#if FLAT
-in vec2 vScreen;
-#else
-in vec3 vPosition;
-in vec3 vNormal;
-in vec3 vTangent;
-in vec2 vUv;
-uniform vec3 uCameraPosition;
-uniform vec3 uCameraForward;
-uniform vec3 uLight;  // direction to the light, or its position (POINT_LIGHT)
+// NeuMIP material pass: neural offset -> pyramid lookup -> decoder, per pixel of a full-screen
+// triangle. For mesh shots the surface pass (surface.frag) has already written frame-local
+// directions, uv and the footprint level. The generated header before this file fixes what this
+// scene needs (FLAT, HAS_OFFSET, VIEW_*, folded constants).
+#if !FLAT
+uniform sampler2D uSurfaceUv;          // uv, level, irradiance scale (0: faces away)
+uniform sampler2D uSurfaceDirections;  // ωi.xy, ωo.xy in the local frame
+
+// z of a unit direction above the surface from its xy. Only the offset module reads ωo.z, through
+// max(ωo.z, min_cos): where the square root is ill-conditioned (z near 0) the clamp takes over.
+float upperZ(vec2 xy) { return sqrt(max(1.0 - dot(xy, xy), 0.0)); }
 #endif
 uniform float uLightIntensity;
 uniform bool uOffsetEnabled;  // general shader only; a specialised one decides at generation
@@ -34,37 +32,25 @@ void main() {
     vec3 wi = FLAT_WI, wo = FLAT_WO;
     float irradianceScale = uLightIntensity;
 #else
-    vec2 uv = vUv;
-    float level = footprintLevel(uv);  // before any branch: it takes derivatives
-#if PLANE_FRAME
-    Frame frame = Frame(vec3(1.0, 0.0, 0.0), vec3(0.0, 0.0, -1.0), vec3(0.0, 1.0, 0.0));
-#else
-    Frame frame = tangentFrame(vNormal, vTangent);
-#endif
-#if ORTHOGRAPHIC
-    vec3 toEye = -uCameraForward;
-#else
-    vec3 toEye = normalize(uCameraPosition - vPosition);
-#endif
-#if POINT_LIGHT
-    vec3 toLight = uLight - vPosition;
-    float irradianceScale = uLightIntensity / max(dot(toLight, toLight), 1e-12);
-    toLight = normalize(toLight);
-#else
-    vec3 toLight = uLight;
-    float irradianceScale = uLightIntensity;
-#endif
+    // Mesh shots: the surface pass (surface.frag) left uv, level, directions and irradiance here,
+    // one texel per pixel, so each pixel runs the networks once however small its triangles.
+    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    vec4 surface = texelFetch(uSurfaceUv, pixel, 0);
+    vec2 uv = surface.xy;
+    float level = surface.z;
+    float irradianceScale = surface.w;
+    vec4 directions = texelFetch(uSurfaceDirections, pixel, 0);
 #ifdef CONST_WI
     vec3 wi = CONST_WI;
 #else
-    vec3 wi = toLocal(frame, toLight);
+    vec3 wi = vec3(directions.xy, upperZ(directions.xy));
 #endif
 #ifdef CONST_WO
     vec3 wo = CONST_WO;
 #else
-    vec3 wo = toLocal(frame, toEye);
+    vec3 wo = vec3(directions.zw, upperZ(directions.zw));
 #endif
-    if (wi.z <= 0.0 || wo.z <= 0.0) {  // the surface faces away: M = 0 (NEUMIP.md §1)
+    if (irradianceScale <= 0.0) {  // the surface faces away: M = 0 (NEUMIP.md §1)
         fragColor = vec4(0.0, 0.0, 0.0, 1.0);
         return;
     }

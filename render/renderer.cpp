@@ -30,10 +30,10 @@ void Renderer::setMaterial(const Material& material, LatentPrecision precision) 
     if (material.offset) offset_ = uploadLatents(api(), material.offset->texture, precision);
 }
 
-const gl::Program& Renderer::program(const ShaderSources& sources) {
-    const std::string key = sources.vertex + '\x1f' + sources.fragment;
+const gl::Program& Renderer::program(const std::string& vertex, const std::string& fragment) {
+    const std::string key = vertex + '\x1f' + fragment;
     auto it = programs_.find(key);
-    if (it == programs_.end()) it = programs_.emplace(key, gl::Program(api(), sources.vertex, sources.fragment)).first;
+    if (it == programs_.end()) it = programs_.emplace(key, gl::Program(api(), vertex, fragment)).first;
     return it->second;
 }
 
@@ -56,21 +56,101 @@ Renderer::MeshBuffers& Renderer::mesh(const std::string& name) {
 void Renderer::resizeTarget(int width, int height) {
     if (framebuffer_ && width == width_ && height == height_) return;
     const gl::Api& gl = api();
-    color_.emplace(gl);
-    color_->allocate(GL_RGBA32F, width, height, 1);
-    color_->setSampling(GL_NEAREST, GL_NEAREST, GL_CLAMP_TO_EDGE);
+    auto floatTarget = [&] {
+        gl::Texture2D t(gl);
+        t.allocate(GL_RGBA32F, width, height, 1);
+        t.setSampling(GL_NEAREST, GL_NEAREST, GL_CLAMP_TO_EDGE);
+        return t;
+    };
+    color_.emplace(floatTarget());
     depth_.emplace(gl, GL_DEPTH_COMPONENT24, width, height);
     framebuffer_.emplace(gl);
     framebuffer_->attachColor(*color_);
     framebuffer_->attachDepth(*depth_);
     framebuffer_->requireComplete();
+    surface_.clear();
+    surfaceFramebuffer_.emplace(gl);
+    for (int k = 0; k < 2; ++k) {
+        surface_.push_back(floatTarget());
+        surfaceFramebuffer_->attachColor(surface_.back(), k);
+    }
+    surfaceFramebuffer_->attachDepth(*depth_);
+    surfaceFramebuffer_->setDrawBuffers(2);
+    surfaceFramebuffer_->requireComplete();
     width_ = width;
     height_ = height;
 }
 
 void Renderer::prepare(const Shot& shot, const ShaderOptions& options) {
     if (!material_) throw std::logic_error("Renderer::prepare before setMaterial");
-    program(generateShaders(*material_, shot, options));
+    const ShaderSources sources = generateShaders(*material_, shot, options);
+    program(sources.vertex, sources.fragment);
+    if (!sources.surfaceFragment.empty()) program(sources.surfaceVertex, sources.surfaceFragment);
+}
+
+void Renderer::drawSurfacePass(const Shot& shot, const gl::Program& p) {
+    const gl::Api& gl = api();
+    gl::DrawState state;
+    state.framebuffer = surfaceFramebuffer_->id();
+    state.viewportWidth = width_;
+    state.viewportHeight = height_;
+    gl::applyDrawState(gl, state);
+    gl.UseProgram(p.id());
+    const glm::mat4 viewProjection = shot.camera.projection(float(width_) / float(height_)) * shot.camera.view();
+    const glm::vec3 forward = glm::normalize(shot.camera.target - shot.camera.position);
+    const glm::vec3 light = shot.light.type == Light::Type::Point ? shot.light.position : shot.light.direction;
+    gl.UniformMatrix4fv(p.uniform("uViewProjection"), 1, GL_FALSE, glm::value_ptr(viewProjection));
+    gl.Uniform2f(p.uniform("uUvScale"), shot.uvScale.x, shot.uvScale.y);
+    // M has period 1, so only the fraction of the offset matters; taking it in double keeps a
+    // 1e4-period offset from eating the float precision of uv and of its derivatives.
+    gl.Uniform2f(p.uniform("uUvOffset"), float(shot.uvOffset.x - std::floor(shot.uvOffset.x)),
+                 float(shot.uvOffset.y - std::floor(shot.uvOffset.y)));
+    gl.Uniform3fv(p.uniform("uCameraPosition"), 1, glm::value_ptr(shot.camera.position));
+    gl.Uniform3fv(p.uniform("uCameraForward"), 1, glm::value_ptr(forward));
+    gl.Uniform3fv(p.uniform("uLight"), 1, glm::value_ptr(light));
+    gl.Uniform1f(p.uniform("uLightIntensity"), shot.light.intensity);
+    MeshBuffers& m = mesh(shot.mesh);
+    gl.BindVertexArray(m.vao.id());
+    gl.DrawElements(GL_TRIANGLES, m.count, GL_UNSIGNED_INT, nullptr);
+}
+
+void Renderer::drawMaterialPass(const Shot& shot, const gl::Program& p) {
+    const gl::Api& gl = api();
+    const bool flat = shot.mode == ShotMode::Flat;
+    gl::DrawState state;
+    state.framebuffer = framebuffer_->id();
+    state.viewportWidth = width_;
+    state.viewportHeight = height_;
+    // Mesh shots: shade only where the surface pass left depth < 1 (the triangle is at depth 1).
+    state.depthTest = !flat;
+    state.depthFunc = GL_GREATER;
+    state.depthWrite = false;
+    state.clearDepth = false;
+    state.clearValue[0] = shot.background.r;
+    state.clearValue[1] = shot.background.g;
+    state.clearValue[2] = shot.background.b;
+    gl::applyDrawState(gl, state);
+
+    gl.UseProgram(p.id());
+    GLint unit = 0;
+    auto bind = [&](const gl::Texture2D& texture, const std::string& uniform) {
+        gl.ActiveTexture(GLenum(GL_TEXTURE0 + unit));
+        gl.BindTexture(GL_TEXTURE_2D, texture.id());
+        gl.Uniform1i(p.uniform(uniform.c_str()), unit++);
+    };
+    for (size_t k = 0; k < pyramid_->textures.size(); ++k) bind(pyramid_->textures[k], fmt::format("uPyramid{}", k));
+    if (offset_)
+        for (size_t k = 0; k < offset_->textures.size(); ++k) bind(offset_->textures[k], fmt::format("uOffset{}", k));
+    if (!flat) {
+        bind(surface_[0], "uSurfaceUv");
+        bind(surface_[1], "uSurfaceDirections");
+    }
+    gl.ActiveTexture(GL_TEXTURE0);
+    gl.Uniform1f(p.uniform("uLightIntensity"), shot.light.intensity);
+    gl.Uniform1i(p.uniform("uOffsetEnabled"), shot.offset ? 1 : 0);
+    gl.Uniform1i(p.uniform("uShadowEnabled"), shot.shadow ? 1 : 0);
+    gl.BindVertexArray(emptyVao_.id());
+    gl.DrawArrays(GL_TRIANGLES, 0, 3);
 }
 
 double Renderer::draw(const Shot& shot, const ShaderOptions& options) {
@@ -82,63 +162,15 @@ double Renderer::draw(const Shot& shot, const ShaderOptions& options) {
         width_ = height_ = 0;
         return 0.0;
     }
-    const gl::Program& p = program(generateShaders(*material_, shot, options));
+    const ShaderSources sources = generateShaders(*material_, shot, options);
+    const gl::Program& materialPass = program(sources.vertex, sources.fragment);
+    const gl::Program* surfacePass = flat ? nullptr : &program(sources.surfaceVertex, sources.surfaceFragment);
     const auto start = std::chrono::steady_clock::now();
     resizeTarget(width, height);
-    const gl::Api& gl = api();
-
-    gl::DrawState state;
-    state.framebuffer = framebuffer_->id();
-    state.viewportWidth = width;
-    state.viewportHeight = height;
-    state.depthTest = !flat;
-    state.clearColor[0] = shot.background.r;
-    state.clearColor[1] = shot.background.g;
-    state.clearColor[2] = shot.background.b;
-    gl::applyDrawState(gl, state);
-
-    gl.UseProgram(p.id());
-    const std::vector<gl::Texture2D>& latents = pyramid_->textures;
-    for (size_t k = 0; k < latents.size(); ++k) {
-        gl.ActiveTexture(GLenum(GL_TEXTURE0 + k));
-        gl.BindTexture(GL_TEXTURE_2D, latents[k].id());
-        gl.Uniform1i(p.uniform(fmt::format("uPyramid{}", k).c_str()), GLint(k));
-    }
-    if (offset_) {
-        for (size_t k = 0; k < offset_->textures.size(); ++k) {
-            const GLint unit = GLint(4 + k);
-            gl.ActiveTexture(GLenum(GL_TEXTURE0 + unit));
-            gl.BindTexture(GL_TEXTURE_2D, offset_->textures[k].id());
-            gl.Uniform1i(p.uniform(fmt::format("uOffset{}", k).c_str()), unit);
-        }
-    }
-    gl.ActiveTexture(GL_TEXTURE0);
-    gl.Uniform1f(p.uniform("uLightIntensity"), shot.light.intensity);
-    gl.Uniform1i(p.uniform("uOffsetEnabled"), shot.offset ? 1 : 0);
-    gl.Uniform1i(p.uniform("uShadowEnabled"), shot.shadow ? 1 : 0);
-
-    if (flat) {
-        gl.BindVertexArray(emptyVao_.id());
-        gl.DrawArrays(GL_TRIANGLES, 0, 3);
-    } else {
-        const glm::mat4 viewProjection = shot.camera.projection(float(width) / float(height)) * shot.camera.view();
-        const glm::vec3 forward = glm::normalize(shot.camera.target - shot.camera.position);
-        const glm::vec3 light = shot.light.type == Light::Type::Point ? shot.light.position : shot.light.direction;
-        gl.UniformMatrix4fv(p.uniform("uViewProjection"), 1, GL_FALSE, glm::value_ptr(viewProjection));
-        gl.Uniform2f(p.uniform("uUvScale"), shot.uvScale.x, shot.uvScale.y);
-        // M has period 1, so only the fraction of the offset matters; taking it in double keeps a
-        // 1e4-period offset from eating the float precision of uv and of its derivatives.
-        gl.Uniform2f(p.uniform("uUvOffset"), float(shot.uvOffset.x - std::floor(shot.uvOffset.x)),
-                     float(shot.uvOffset.y - std::floor(shot.uvOffset.y)));
-        gl.Uniform3fv(p.uniform("uCameraPosition"), 1, glm::value_ptr(shot.camera.position));
-        gl.Uniform3fv(p.uniform("uCameraForward"), 1, glm::value_ptr(forward));
-        gl.Uniform3fv(p.uniform("uLight"), 1, glm::value_ptr(light));
-        MeshBuffers& m = mesh(shot.mesh);
-        gl.BindVertexArray(m.vao.id());
-        gl.DrawElements(GL_TRIANGLES, m.count, GL_UNSIGNED_INT, nullptr);
-    }
-    gl.BindVertexArray(0);
-    gl.Finish();
+    if (surfacePass) drawSurfacePass(shot, *surfacePass);
+    drawMaterialPass(shot, materialPass);
+    api().BindVertexArray(0);
+    api().Finish();
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
@@ -166,6 +198,7 @@ void Renderer::present(GLuint framebuffer, int width, int height, float exposure
     state.viewportWidth = width;
     state.viewportHeight = height;
     state.depthTest = false;
+    state.clearDepth = false;
     gl::applyDrawState(gl, state);
     if (!color_ || width_ == 0 || height_ == 0) return;
     gl.UseProgram(displayProgram_->id());

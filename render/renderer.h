@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "gl/context.h"
 #include "gl/objects.h"
@@ -42,7 +43,12 @@ public:
 
 private:
     struct MeshBuffers;
-    const gl::Program& program(const ShaderSources& sources);
+    const gl::Program& program(const std::string& vertex, const std::string& fragment);
+    // Mesh shots draw in two passes: the surface pass rasterises the mesh into two float
+    // targets (uv + level + irradiance, ωi.xy + ωo.xy); the material pass runs the networks once per
+    // covered pixel on a full-screen triangle. Tiny triangles then cost no repeated shading.
+    void drawSurfacePass(const Shot& shot, const gl::Program& program);
+    void drawMaterialPass(const Shot& shot, const gl::Program& program);
     MeshBuffers& mesh(const std::string& name);
     void resizeTarget(int width, int height);
 
@@ -56,6 +62,8 @@ private:
     std::optional<gl::Texture2D> color_;
     std::optional<gl::Renderbuffer> depth_;
     std::optional<gl::Framebuffer> framebuffer_;
+    std::vector<gl::Texture2D> surface_;
+    std::optional<gl::Framebuffer> surfaceFramebuffer_;
     int width_ = 0, height_ = 0;
 };
 

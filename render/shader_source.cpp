@@ -129,8 +129,12 @@ ShaderSources generateShaders(const Material& m, const Shot& shot, const ShaderO
     f += glsl::neumip_frag;
 
     ShaderSources s;
-    s.vertex = "#version 330 core\n" + std::string(flat ? glsl::fullscreen_vert : glsl::mesh_vert);
+    s.vertex = "#version 330 core\n" + std::string(glsl::fullscreen_vert);
     s.fragment = std::move(f);
+    if (!flat) {
+        s.surfaceVertex = "#version 330 core\n" + std::string(glsl::mesh_vert);
+        s.surfaceFragment = h + glsl::guards + glsl::frame + glsl::pyramid + glsl::surface_frag;
+    }
     return s;
 }
 

@@ -21,8 +21,10 @@ struct ShaderOptions {
 };
 
 struct ShaderSources {
-    std::string vertex;
-    std::string fragment;
+    std::string vertex;    // material pass: a full-screen triangle
+    std::string fragment;  // material pass: offset, pyramid, decoder
+    std::string surfaceVertex;    // mesh shots only: the surface pass (frame, directions, level)
+    std::string surfaceFragment;
 };
 
 // GLSL for `shot` rendering `material`; the result depends only on what changes the code

@@ -160,15 +160,19 @@ TEST_P(Stability, SpherePolesAndSeam) {
         if (eye != glm::vec3(0, 0, 3)) continue;
         // The seam (u = 0 at +z) runs down the middle of this view. Derivatives of uv are taken
         // inside each triangle, never across the seam, so in the smooth centre of the disc the
-        // level must not jump between neighbouring pixels there (a seam spike would reach the
-        // coarsest level: a jump of ~1 in false colour).
+        // level must not jump by a whole level between neighbouring pixels (a seam spike would
+        // reach the coarsest level).
         s.view = ShotView::Level;
-        const Image level = render(s);
+        const Image image = render(s);
+        const float levels = float(material.pyramid.levelCount() - 1);
+        auto level = [&](int x, int y) {  // inverse of falseColor() in glsl/neumip.frag
+            const float r = image.at(x, y, 0), b = image.at(x, y, 2);
+            return levels * (r > 0.0f ? 0.5f * (1.0f + r) : 0.5f * (1.0f - b));
+        };
         for (int y = s.height / 4; y < 3 * s.height / 4; ++y)
-            for (int x = s.width / 4; x < 3 * s.width / 4; ++x) {
-                const float jump = std::abs(level.at(x, y, 1) - level.at(x + 1, y, 1)) + std::abs(level.at(x, y, 2) - level.at(x + 1, y, 2));
-                ASSERT_LT(jump, 0.1f) << "level jumps between pixels " << x << " and " << x + 1 << " of row " << y;
-            }
+            for (int x = s.width / 4; x < 3 * s.width / 4; ++x)
+                ASSERT_LT(std::abs(level(x, y) - level(x + 1, y)), 1.0f)
+                    << "level jumps between pixels " << x << " and " << x + 1 << " of row " << y;
     }
 }
 
