@@ -22,6 +22,7 @@ void writeImage(const std::filesystem::path& file, const Image& image, bool half
     OIIO::TypeDesc type = exr ? (half ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT) : OIIO::TypeDesc::UINT8;
     OIIO::ImageSpec spec(image.width, image.height, image.channels, type);
     if (exr) spec.attribute("compression", "zip");
+    spec.attribute("DateTime", "");  // no write-time stamp: the same pixels give the same bytes
     if (!out->open(file.string(), spec) ||
         !out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data()) || !out->close())
         throw ImageError(file.string() + ": cannot write image: " + out->geterror());

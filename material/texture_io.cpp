@@ -72,6 +72,7 @@ void writeMipmappedExr(const std::filesystem::path& file, const std::vector<Text
         OIIO::ImageSpec spec(chain[s].size, chain[s].size, channels, half ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
         spec.tile_width = spec.tile_height = tile;
         spec.attribute("compression", "zip");
+        spec.attribute("DateTime", "");  // no write-time stamp: the same material gives the same bytes
         spec.attribute("openexr:levelmode", 1);  // MIPMAP_LEVELS
         spec.attribute("textureformat", "Plain Texture");  // what makes the EXR writer accept MIP levels
         spec.channelnames.clear();
