@@ -68,20 +68,32 @@ int main(int argc, char** argv) {
         const ShaderOptions options{.specialise = !general, .foldSceneConstants = !general};
 
         std::printf("%-28s %9s %10s %10s\n", "shot", "size", "first ms", "median ms");
+        int failed = 0;
         for (const Shot& shot : shots) {
-            const std::string key = shot.material.lexically_normal().string();
-            auto it = materials.find(key);
-            if (it == materials.end()) it = materials.emplace(key, loadMaterial(shot.material)).first;
-            if (renderer.material() != &it->second) renderer.setMaterial(it->second, latents);
+            // A shot that fails (a material that does not load, say) is reported and the others
+            // still render: one bad line in a long script loses nothing else.
+            try {
+                const std::string key = shot.material.lexically_normal().string();
+                auto it = materials.find(key);
+                if (it == materials.end()) it = materials.emplace(key, loadMaterial(shot.material)).first;
+                if (renderer.material() != &it->second) renderer.setMaterial(it->second, latents);
 
-            const double first = renderer.draw(shot, options);  // includes shader generation and JIT
-            std::vector<double> times;
-            const int n = frames > 0 ? frames : shot.frames;
-            for (int k = 0; k < n; ++k) times.push_back(renderer.draw(shot, options));
-            writeShot(shot, renderer.readback());
-            std::printf("%-28s %4dx%-4d %10.1f %10.2f\n", shot.name.c_str(), renderer.targetWidth(), renderer.targetHeight(),
-                        first, median(times));
+                const double first = renderer.draw(shot, options);  // includes shader generation and JIT
+                std::vector<double> times;
+                const int n = frames > 0 ? frames : shot.frames;
+                for (int k = 0; k < n; ++k) times.push_back(renderer.draw(shot, options));
+                writeShot(shot, renderer.readback());
+                std::printf("%-28s %4dx%-4d %10.1f %10.2f\n", shot.name.c_str(), renderer.targetWidth(),
+                            renderer.targetHeight(), first, median(times));
+            } catch (const std::exception& e) {
+                std::fprintf(stderr, "neumip-capture: shot \"%s\": %s\n", shot.name.c_str(), e.what());
+                ++failed;
+            }
             std::fflush(stdout);
+        }
+        if (failed) {
+            std::fprintf(stderr, "neumip-capture: %d of %zu shots failed\n", failed, shots.size());
+            return 1;
         }
     } catch (const std::exception& e) {
         std::fprintf(stderr, "neumip-capture: %s\n", e.what());
