@@ -28,6 +28,7 @@ struct Variant {
     double firstMs = 0.0;
     std::vector<double> times;
     std::vector<double> cpuTimes;
+    bool compiled = false;  // its first frame compiled the shader (later sizes reuse the program)
 };
 
 // CPU time of the whole process (llvmpipe's rasterizer threads included): on a shared machine
@@ -118,6 +119,7 @@ int main(int argc, char** argv) {
                 variants.push_back({fmt::format("{} {}² trivial shader", mesh, size), floor, {}});
             }
         for (Variant& v : variants) {
+            v.compiled = v.shot.width == sizes.front();
             v.firstMs = renderer.draw(v.shot, v.options);  // generation + compile + JIT + draw
             for (int k = 0; k < warmup; ++k) renderer.draw(v.shot, v.options);
         }
@@ -130,7 +132,8 @@ int main(int argc, char** argv) {
 
         std::printf("\n%-36s %12s %10s %10s %12s\n", "variant", "first frame", "median ms", "min ms", "median CPU ms");
         for (const Variant& v : variants)
-            std::printf("%-36s %9.0f ms %10.2f %10.2f %12.2f\n", v.name.c_str(), v.firstMs, median(v.times),
+            std::printf("%-36s %12s %10.2f %10.2f %12.2f\n", v.name.c_str(),
+                        v.compiled ? fmt::format("{:.0f} ms", v.firstMs).c_str() : "(same code)", median(v.times),
                         *std::min_element(v.times.begin(), v.times.end()), median(v.cpuTimes));
         std::printf("(%d frames each, interleaved; wall-clock ms per frame including glFinish; CPU ms: all threads\n"
                     " of the process, which other load on the machine inflates less; first frame includes shader\n"
