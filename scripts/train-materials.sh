@@ -14,12 +14,14 @@ TRAIN="$BUILD/train/neumip-train"
 
 # The shipped configuration: 256² pyramid, 8 levels, 7 channels, 4 x 25 networks (defaults).
 COMMON="--resolution 256 --base-radius 0.5 --levels 8 --channels 7 --seed 1 --threads $THREADS"
-COMMON+=" --iterations 30000 --batch 16384 --lr 3e-3 --final-lr 3e-4 --max-minutes 10"
+COMMON+=" --iterations 30000 --batch 16384 --lr 3e-3 --final-lr 3e-4"
 
 declare -A DATASET=([cliff]=cliff [specular]=specular [wool]=wool [wool_twisted]=wool_twisted
                     [wool_twisted_nooffset]=wool_twisted)
 declare -A EXTRA=([cliff]="" [specular]="--loss mse+l1" [wool]="" [wool_twisted]=""
                   [wool_twisted_nooffset]="--no-offset")
+# Training-time budget in minutes: specular was still improving after 10 minutes.
+declare -A MINUTES=([cliff]=10 [specular]=20 [wool]=10 [wool_twisted]=10 [wool_twisted_nooffset]=10)
 declare -A DESCRIPTION=(
   [cliff]="Layered cliff rock heightfield, trained from the reference renderer (full NeuMIP model)"
   [specular]="Smooth bumps of polished copper, trained with MSE + 0.1 L1 (full NeuMIP model)"
@@ -33,7 +35,7 @@ mkdir -p docs/training "$BUILD/checkpoints"
 for name in "${names[@]}"; do
   [ -n "${DATASET[$name]+x}" ] || { echo "unknown material $name" >&2; exit 2; }
   cmd=("$TRAIN" "datasets/${DATASET[$name]}" --out "materials/$name.neumip" --name "$name"
-       --description "${DESCRIPTION[$name]}" $COMMON ${EXTRA[$name]}
+       --description "${DESCRIPTION[$name]}" $COMMON --max-minutes "${MINUTES[$name]}" ${EXTRA[$name]}
        --log "docs/training/$name.csv" --checkpoint "$BUILD/checkpoints/$name.ckpt")
   echo "+ ${cmd[*]}"
   "${cmd[@]}"
