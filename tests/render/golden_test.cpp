@@ -72,7 +72,7 @@ TEST_P(Golden, MatchesCommittedImages) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, Golden, ::testing::Values("goldens.json"),
+INSTANTIATE_TEST_SUITE_P(Scenes, Golden, ::testing::Values("goldens.json", "shipped.json"),
                          [](const auto& info) { return fs::path(info.param).stem().string(); });
 
 }  // namespace
