@@ -84,6 +84,14 @@ double secondsSince(std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
+// RFC 4180: a field with a comma or a quote is quoted, its quotes doubled.
+std::string csvText(const std::string& t) {
+    if (t.find_first_of(",\"") == std::string::npos) return t;
+    std::string q = "\"";
+    for (char c : t) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + "\"";
+}
+
 std::string csvField(double v) { return std::isfinite(v) ? fmt::format("{:.4f}", v) : ""; }
 
 }  // namespace
@@ -275,7 +283,8 @@ int main(int argc, char** argv) {
         csv << "panel,material,variant,row,view,tilt_deg,texels_per_pixel,level,psnr_linear_db,psnr_srgb_db,ssim,ms_per_frame,cpu_ms_per_frame\n";
         auto row = [&](const std::string& panel, const std::string& material, const std::string& variant, const std::string& kind,
                        const std::string& view, double tilt, double rho, double level, const ErrorMeasures& e, double ms, double cpu) {
-            csv << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", panel, material, variant, kind, view, csvField(tilt), csvField(rho),
+            csv << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", csvText(panel), csvText(material), csvText(variant), csvText(kind),
+                               csvText(view), csvField(tilt), csvField(rho),
                                csvField(level), csvField(e.psnrLinear), csvField(e.psnrSrgb), csvField(e.ssim), csvField(ms), csvField(cpu));
         };
         const double nan = std::nan("");

@@ -24,6 +24,7 @@ def main(results, out):
     fig, axes = plt.subplots(1, len(panels), figsize=(4.2 * len(panels), 4.0), squeeze=False)
     markers = {"NeuMIP": "o", "float latents": "s", "general shader": "D", "offset off": "v"}
     for ax, panel in zip(axes[0], panels):
+        ys = []
         for k, r in enumerate(r for r in means if r["panel"] == panel and r["material"] != "reference"):
             ms = number(r["ms_per_frame"])
             colour = f"C{k}"
@@ -31,10 +32,15 @@ def main(results, out):
             marker = markers.get(r["variant"], "o")
             ax.plot(ms, number(r["psnr_linear_db"]), marker, color=colour, label=label)
             ax.plot(ms, number(r["psnr_srgb_db"]), marker, color=colour, markerfacecolor="none")
+            ys += [number(r["psnr_linear_db"]), number(r["psnr_srgb_db"])]
         for r in means:
             if r["panel"] == panel and r["material"] == "reference":
                 ax.axhline(number(r["psnr_linear_db"]), color="grey", linestyle=":", linewidth=1,
                            label="reference, 2nd seed (linear)")
+                ys.append(number(r["psnr_linear_db"]))
+        ys = [y for y in ys if math.isfinite(y)]
+        if ys:  # axhline does not widen the axis: keep the noise line in view
+            ax.set_ylim(min(ys) - 1.0, max(ys) + 1.0)
         if floor and math.isfinite(floor[0]):
             ax.axvline(floor[0], color="black", linestyle="--", linewidth=1, label="trivial shader")
         ax.set_title(panel)
