@@ -104,6 +104,16 @@ std::string describeCompileError(const std::string& log, const std::string& sour
     return out;
 }
 
+// The info log of a shader or a program (the two differ only in which query functions they use).
+template <typename GetIv, typename GetLog>
+std::string infoLog(GLuint object, GetIv getIv, GetLog getLog) {
+    GLint length = 0;
+    getIv(object, GL_INFO_LOG_LENGTH, &length);
+    std::string log(size_t(std::max(length, 1)), '\0');
+    getLog(object, length, nullptr, log.data());
+    return log;
+}
+
 GLuint compile(const Api& gl, GLenum stage, const std::string& source) {
     const GLuint shader = gl.CreateShader(stage);
     const char* text = source.c_str();
@@ -112,10 +122,7 @@ GLuint compile(const Api& gl, GLenum stage, const std::string& source) {
     GLint ok = 0;
     gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
     if (!ok) {
-        GLint length = 0;
-        gl.GetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
-        std::string log(size_t(std::max(length, 1)), '\0');
-        gl.GetShaderInfoLog(shader, length, nullptr, log.data());
+        const std::string log = infoLog(shader, gl.GetShaderiv, gl.GetShaderInfoLog);
         gl.DeleteShader(shader);
         throw std::runtime_error(fmt::format("{} shader does not compile:\n{}",
                                              stage == GL_VERTEX_SHADER ? "vertex" : "fragment",
@@ -144,10 +151,7 @@ Program::Program(const Api& api, const std::string& vertexSource, const std::str
     GLint ok = 0;
     api.GetProgramiv(id_, GL_LINK_STATUS, &ok);
     if (!ok) {
-        GLint length = 0;
-        api.GetProgramiv(id_, GL_INFO_LOG_LENGTH, &length);
-        std::string log(size_t(std::max(length, 1)), '\0');
-        api.GetProgramInfoLog(id_, length, nullptr, log.data());
+        const std::string log = infoLog(id_, api.GetProgramiv, api.GetProgramInfoLog);
         api.DeleteProgram(id_);
         id_ = 0;
         throw std::runtime_error("program does not link:\n" + log);
