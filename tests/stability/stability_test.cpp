@@ -30,6 +30,8 @@ struct Case {
     fs::path folder;
 };
 
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }  // readable test names in ctest
+
 std::vector<Case> materials() {
     std::vector<Case> cases;
     // The synthetic material, and the same with the last decoder layer ×1e4: A·y then reaches
