@@ -91,7 +91,7 @@ def table(materials):
 
 
 def time_to_quality(logs):
-    print("| run | final watched PSNR (dB) | min to within 1 dB | min to within 0.5 dB |")
+    print("| run | final watched PSNR (dB) | min until within 1 dB for good | within 0.5 dB for good |")
     print("|---|---|---|---|")
     for log in logs:
         rows, _ = read_log(log)
@@ -100,7 +100,9 @@ def time_to_quality(logs):
         final = p[-1]
 
         def reach(margin):
-            return next(x for x, v in zip(t, p) if v >= final - margin)
+            # From when on the curve stays within the margin (a noisy curve may touch it earlier).
+            below = [i for i, v in enumerate(p) if v < final - margin]
+            return t[below[-1] + 1] if below else t[0]
         print(f"| {os.path.splitext(os.path.basename(log))[0]} | {final:.2f} | {reach(1.0):.1f} | {reach(0.5):.1f} |")
 
 

@@ -36,22 +36,40 @@ void runBenchmark(const TrainOptions& options, int steps, bool keepMemory) {
     auto phase = [&](const char* name, bool curriculum) {
         model.offsetBlurSigma = curriculum ? 4.0 : 0.0;
         if (!curriculum) model.setOffsetFrozen(true);
-        std::vector<double> ms;
+        // Per step: total, and its parts (draw the batch, forward + loss, backward, Adam).
+        std::vector<double> ms, draw, fwd, bwd, opt;
+        using Clock = std::chrono::steady_clock;
+        auto since = [](Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); };
         for (int k = 0; k < steps + 2; ++k) {
-            const auto start = std::chrono::steady_clock::now();
+            const auto start = Clock::now();
             drawBatch(batch, t, options.seed, k);
+            const double tDraw = since(start);
             model.zero_grad(true);
             auto d = model.forward(batch.q) - batch.target;
             auto loss = d.abs().mean();
+            loss.item<float>();
+            const double tFwd = since(start);
             loss.backward();
+            const double tBwd = since(start);
             adam.step();
-            const double dt = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-            if (k >= 2) ms.push_back(dt);  // the first steps allocate Adam's state
+            const double dt = since(start);
+            if (k >= 2) {  // the first steps allocate Adam's state
+                ms.push_back(dt);
+                draw.push_back(tDraw);
+                fwd.push_back(tFwd - tDraw);
+                bwd.push_back(tBwd - tFwd);
+                opt.push_back(dt - tBwd);
+            }
         }
-        std::sort(ms.begin(), ms.end());
-        const double median = ms[ms.size() / 2];
-        std::printf("%-28s batch %d, %d threads: median %.1f ms/step (min %.1f, max %.1f) = %.0f k samples/s\n", name,
-                    options.batch, options.threads, median, ms.front(), ms.back(), options.batch / median);
+        auto median = [](std::vector<double> v) {
+            std::sort(v.begin(), v.end());
+            return v[v.size() / 2];
+        };
+        const double m = median(ms);
+        std::printf("%-28s batch %d, %d threads: median %.1f ms/step (min %.1f) = %.0f k samples/s; parts: draw %.1f, "
+                    "forward %.1f, backward %.1f, adam %.1f ms\n",
+                    name, options.batch, options.threads, m, *std::min_element(ms.begin(), ms.end()),
+                    options.batch / m, median(draw), median(fwd), median(bwd), median(opt));
         std::fflush(stdout);
     };
     std::printf("model: R %d, L %d, c %d, offset %s (c_off %d), %d x %d MLPs\n", m.resolution, m.levels, m.channels,

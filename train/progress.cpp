@@ -17,7 +17,8 @@ std::string formatDuration(double seconds) {
 }
 
 std::string formatProgress(const ProgressState& p, int barWidth) {
-    const double fraction = p.iterations > 0 ? std::clamp(double(p.step) / double(p.iterations), 0.0, 1.0) : 0.0;
+    const double fraction = p.fraction >= 0 ? std::min(p.fraction, 1.0)
+                            : p.iterations > 0 ? std::clamp(double(p.step) / double(p.iterations), 0.0, 1.0) : 0.0;
     const int filled = int(std::lround(fraction * barWidth));
     return fmt::format("[{}{}] {:3.0f}% {}/{} loss {:.5f} val {:.2f} dB (L0 {:.2f}) {:.0f}k samples/s {} ETA {}",
                        std::string(filled, '#'), std::string(barWidth - filled, '.'), 100 * fraction, p.step,

@@ -14,6 +14,7 @@ struct ProgressState {
     double samplesPerSecond = 0;
     double elapsedSeconds = 0;
     double etaSeconds = 0;
+    double fraction = -1;  // of the run (steps or time budget); < 0: step / iterations
 };
 
 std::string formatDuration(double seconds);

@@ -319,6 +319,7 @@ TrainResult train(const TrainOptions& optionsIn) {
         progress.level0Psnr = psnr[0];
         progress.samplesPerSecond = rate * o.batch;
         progress.elapsedSeconds = trainingSeconds;
+        progress.fraction = progressOf(o, step, trainingSeconds);
         progress.etaSeconds = double(o.iterations - step) / rate;
         if (o.maxMinutes > 0) progress.etaSeconds = std::min(progress.etaSeconds, o.maxMinutes * 60 - trainingSeconds);
         printer.update(progress, last);

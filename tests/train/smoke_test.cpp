@@ -1,5 +1,6 @@
 // A short training run on the synthetic dataset: validation PSNR rises, the file carries its
 // provenance, Ctrl-C + --resume reproduces the uninterrupted run, NaN stops with a checkpoint.
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -45,6 +46,8 @@ TEST(TrainerSmoke, ValidationPsnrRises) {
     ASSERT_EQ(r.stop, StopReason::Completed);
     EXPECT_EQ(r.steps, 400);
     ASSERT_EQ(r.finalPsnr.size(), 4u);
+    std::printf("held-out PSNR, mean over levels: %.2f dB before, %.2f dB after\n", mean(r.initialPsnr),
+                mean(r.finalPsnr));
     // The random initial model is ~10 dB; 400 steps reach ~30 dB here (docs/training.md). A
     // rise of 12 dB is a 16x smaller error: a broken gradient, lookup or target cannot get it.
     EXPECT_GE(mean(r.finalPsnr) - mean(r.initialPsnr), 12.0);
