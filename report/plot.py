@@ -21,7 +21,7 @@ def main(results, out):
     means = [r for r in rows if r["row"] == "mean"]
     floor = [number(r["ms_per_frame"]) for r in rows if r["row"] == "floor"]
     panels = sorted({r["panel"] for r in means})
-    fig, axes = plt.subplots(1, len(panels), figsize=(4.2 * len(panels), 4.0), squeeze=False)
+    fig, axes = plt.subplots(1, len(panels), figsize=(4.2 * len(panels), 5.6), squeeze=False)
     markers = {"NeuMIP": "o", "float latents": "s", "general shader": "D", "offset off": "v"}
     for ax, panel in zip(axes[0], panels):
         ys = []
@@ -48,7 +48,7 @@ def main(results, out):
         ax.set_ylabel("PSNR dB (filled: linear, hollow: sRGB)")
         ax.set_xlim(left=0)
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=6, loc="lower right")
+        ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=1, frameon=False)
     fig.tight_layout()
     fig.savefig(out, dpi=110)
 
