@@ -1,5 +1,6 @@
 // GL rendering equals the plain C++ evaluation of M at sampled pixels (NEUMIP.md §7).
 #include <cmath>
+#include <filesystem>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -63,6 +64,40 @@ TEST(GlVsCpu, FlatShotsMatchAtEveryLevelAndDirection) {
             }
         EXPECT_LT(worst, kFlatTolerance) << "level " << c.level << " wi " << c.wi.x << "," << c.wi.y;
     }
+}
+
+TEST(GlVsCpu, ShippedTrainedMaterialsMatchInTextureSpace) {
+    namespace fs = std::filesystem;
+    int checked = 0;
+    for (const auto& entry : fs::directory_iterator(fs::path(NEUMIP_SOURCE_DIR) / "materials")) {
+        if (entry.path().extension() != ".neumip") continue;
+        SCOPED_TRACE(entry.path().filename().string());
+        const Material m = loadMaterial(entry.path());
+        Renderer renderer(osmesaContext());
+        renderer.setMaterial(m);
+        Shot shot;
+        shot.mode = ShotMode::Flat;
+        shot.wi = {-0.4f, 0.3f};
+        shot.wo = {0.5f, -0.2f};
+        shot.level = 1.5f;
+        renderer.draw(shot);
+        const Image image = renderer.readback();
+        const glm::vec3 wi(shot.wi, std::sqrt(1.0f - glm::dot(shot.wi, shot.wi)));
+        const glm::vec3 wo(shot.wo, std::sqrt(1.0f - glm::dot(shot.wo, shot.wo)));
+        float worst = 0.0f;
+        for (int row = 0; row < image.height; row += 5)
+            for (int x = 0; x < image.width; x += 5) {
+                const glm::vec2 uv((x + 0.5f) / image.width, 1.0f - (row + 0.5f) / image.height);
+                const glm::vec3 expected = evaluateAtLevel(m, uv, shot.level, wi, wo);
+                const glm::vec3 got = pixelRgb(image, x, row);
+                // Trained radiance reaches ~20 (specular highlights): compare relative to 1 or the value.
+                for (int k = 0; k < 3; ++k)
+                    worst = std::max(worst, std::abs(got[k] - expected[k]) / std::max(1.0f, std::abs(expected[k])));
+            }
+        EXPECT_LT(worst, kFlatTolerance);
+        ++checked;
+    }
+    EXPECT_GE(checked, 5) << "the five shipped materials";
 }
 
 // Ray through the centre of GL pixel (x, y) (y counted from the bottom) onto the plane y = 0.
