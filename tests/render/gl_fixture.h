@@ -1,6 +1,8 @@
 #pragma once
 // One OSMesa context per test binary (the software rasterizer the goldens are defined on), and
 // the deterministic test material as it comes back from disk (half-float latents).
+#include <unistd.h>
+
 #include <filesystem>
 #include <memory>
 
@@ -17,8 +19,10 @@ inline gl::Context& osmesaContext() {
     return *context;
 }
 
+// Per process: ctest runs the tests of one binary as parallel processes that would otherwise
+// write the same files at the same time.
 inline std::filesystem::path scratchDir(const std::string& name) {
-    const auto dir = std::filesystem::temp_directory_path() / ("neumip-test-" + name);
+    const auto dir = std::filesystem::temp_directory_path() / ("neumip-test-" + name + "-" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
     return dir;
 }

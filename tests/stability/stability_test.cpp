@@ -39,6 +39,7 @@ std::vector<Case> materials() {
     Material overflow = makeTestMaterial({.resolution = 32, .levels = 5});
     for (float& w : overflow.decoder.layers.back().weight) w *= 1e4f;
     for (float& b : overflow.decoder.layers.back().bias) b = b * 1e4f + 200.0f;
+    // scratchDir is per process: every test process writes these materials when it starts.
     const fs::path dir = testing::scratchDir("stability");
     saveMaterial(makeTestMaterial({.resolution = 32, .levels = 5}), dir / "test.neumip");
     saveMaterial(overflow, dir / "overflow.neumip");
