@@ -20,31 +20,43 @@ std::vector<double> wrappedKernel(double sigma, int n) {
     return weight;
 }
 
+struct Tap {
+    int offset;
+    double weight;
+};
+
+// The non-zero taps in increasing offset: a narrow kernel touches few of the n positions, so the
+// blur loops over these instead of testing every position for every pixel.
+std::vector<Tap> taps(const std::vector<double>& kernel) {
+    std::vector<Tap> out;
+    for (int k = 0; k < int(kernel.size()); ++k)
+        if (kernel[k] != 0.0) out.push_back({k, kernel[k]});
+    return out;
+}
+
 }  // namespace
 
 Image periodicGaussianBlur(const Image& image, double sigma) {
     if (sigma <= 0.0) return image;
     const int w = image.width, h = image.height, c = image.channels;
-    const std::vector<double> kx = wrappedKernel(sigma, w), ky = wrappedKernel(sigma, h);
+    const std::vector<Tap> kx = taps(wrappedKernel(sigma, w)), ky = taps(wrappedKernel(sigma, h));
     Image rows(w, h, c), out(w, h, c);
     std::vector<double> acc(c);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             std::fill(acc.begin(), acc.end(), 0.0);
-            for (int k = 0; k < w; ++k) {
-                if (kx[k] == 0.0) continue;  // a narrow kernel touches few of the w taps
-                const int sx = (x + k) % w;
-                for (int ch = 0; ch < c; ++ch) acc[ch] += kx[k] * image.at(sx, y, ch);
+            for (const Tap& t : kx) {
+                const int sx = (x + t.offset) % w;
+                for (int ch = 0; ch < c; ++ch) acc[ch] += t.weight * image.at(sx, y, ch);
             }
             for (int ch = 0; ch < c; ++ch) rows.at(x, y, ch) = float(acc[ch]);
         }
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             std::fill(acc.begin(), acc.end(), 0.0);
-            for (int k = 0; k < h; ++k) {
-                if (ky[k] == 0.0) continue;
-                const int sy = (y + k) % h;
-                for (int ch = 0; ch < c; ++ch) acc[ch] += ky[k] * rows.at(x, sy, ch);
+            for (const Tap& t : ky) {
+                const int sy = (y + t.offset) % h;
+                for (int ch = 0; ch < c; ++ch) acc[ch] += t.weight * rows.at(x, sy, ch);
             }
             for (int ch = 0; ch < c; ++ch) out.at(x, y, ch) = float(acc[ch]);
         }
