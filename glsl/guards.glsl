@@ -15,3 +15,14 @@ vec3 finiteOrZero(vec3 c) {
                       isnan(c.z) || isinf(c.z) || !(abs(c.z) < 3.0e38));
     return mix(c, vec3(0.0), bvec3(bad));
 }
+
+// Parallax occlusion mapping (classic baseline; GPU only, it has no C++ evaluation): the uv shift per unit depth is ω.xy / ω.z; at
+// grazing angles the march would leave for infinity, so the cosine is held at 0.05 (a travel of at
+// most 20 H per unit depth).
+float parallaxCosine(float cosTheta) { return max(cosTheta, 0.05); }
+
+// Unit vector along v; the up vector when v has no direction (a mip texel whose normals cancel).
+vec3 safeNormalize(vec3 v) {
+    float l = length(v);
+    return l > 1e-8 ? v / l : vec3(0.0, 0.0, 1.0);
+}

@@ -24,11 +24,29 @@ Renderer::~Renderer() = default;
 
 void Renderer::setMaterial(const Material& material, LatentPrecision precision) {
     material_ = &material;
+    classic_ = nullptr;
     programs_.clear();
     pyramid_ = uploadLatents(api(), material.pyramid, precision);
     offset_.reset();
     if (material.offset) offset_ = uploadLatents(api(), material.offset->texture, precision);
 }
+
+void Renderer::setMaterial(const ClassicMaterial& material) {
+    validateClassicMaterial(material, "classic material '" + material.name + "'");
+    material_ = nullptr;
+    classic_ = &material;
+    programs_.clear();
+    pyramid_ = uploadLatents(api(), material.maps, LatentPrecision::Float);
+    offset_.reset();
+}
+
+ShaderSources Renderer::shaders(const Shot& shot, const ShaderOptions& options) const {
+    if (classic_) return generateClassicShaders(*classic_, shot, options);
+    if (!material_) throw std::logic_error("Renderer: draw or prepare before setMaterial");
+    return generateShaders(*material_, shot, options);
+}
+
+int Renderer::flatResolution() const { return classic_ ? classic_->maps.resolution : material_->pyramid.resolution; }
 
 const gl::Program& Renderer::program(const std::string& vertex, const std::string& fragment) {
     const std::string key = vertex + '\x1f' + fragment;
@@ -82,8 +100,7 @@ void Renderer::resizeTarget(int width, int height) {
 }
 
 void Renderer::prepare(const Shot& shot, const ShaderOptions& options) {
-    if (!material_) throw std::logic_error("Renderer::prepare before setMaterial");
-    const ShaderSources sources = generateShaders(*material_, shot, options);
+    const ShaderSources sources = shaders(shot, options);
     program(sources.vertex, sources.fragment);
     if (!sources.surfaceFragment.empty()) program(sources.surfaceVertex, sources.surfaceFragment);
 }
@@ -154,15 +171,14 @@ void Renderer::drawMaterialPass(const Shot& shot, const gl::Program& p) {
 }
 
 double Renderer::draw(const Shot& shot, const ShaderOptions& options) {
-    if (!material_) throw std::logic_error("Renderer::draw before setMaterial");
+    const ShaderSources sources = shaders(shot, options);
     const bool flat = shot.mode == ShotMode::Flat;
-    const int width = flat ? material_->pyramid.resolution : shot.width;
-    const int height = flat ? material_->pyramid.resolution : shot.height;
+    const int width = flat ? flatResolution() : shot.width;
+    const int height = flat ? flatResolution() : shot.height;
     if (width <= 0 || height <= 0) {  // a zero-size viewport (a minimised window) draws nothing
         width_ = height_ = 0;
         return 0.0;
     }
-    const ShaderSources sources = generateShaders(*material_, shot, options);
     const gl::Program& materialPass = program(sources.vertex, sources.fragment);
     const gl::Program* surfacePass = flat ? nullptr : &program(sources.surfaceVertex, sources.surfaceFragment);
     const auto start = std::chrono::steady_clock::now();

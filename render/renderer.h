@@ -25,6 +25,8 @@ public:
 
     // Uploads the material; later draws use it. Cached programs of other materials are dropped.
     void setMaterial(const Material& material, LatentPrecision precision = LatentPrecision::Half);
+    // The classic baseline instead (docs/classic.md): its maps in float textures, its own shader.
+    void setMaterial(const ClassicMaterial& material);
     const Material* material() const { return material_; }
 
     // Compiles (or takes from the cache) the program of this shot without drawing.
@@ -50,10 +52,13 @@ private:
     void drawSurfacePass(const Shot& shot, const gl::Program& program);
     void drawMaterialPass(const Shot& shot, const gl::Program& program);
     MeshBuffers& mesh(const std::string& name);
+    ShaderSources shaders(const Shot& shot, const ShaderOptions& options) const;
+    int flatResolution() const;
     void resizeTarget(int width, int height);
 
     gl::Context& context_;
-    const Material* material_ = nullptr;
+    const Material* material_ = nullptr;          // one of these two is set
+    const ClassicMaterial* classic_ = nullptr;
     std::optional<GpuLatents> pyramid_, offset_;
     std::map<std::string, gl::Program> programs_;
     std::map<std::string, std::unique_ptr<MeshBuffers>> meshes_;

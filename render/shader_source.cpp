@@ -62,11 +62,12 @@ glm::vec3 directionFromXy(glm::vec2 xy) {
 
 }  // namespace
 
-ShaderSources generateShaders(const Material& m, const Shot& shot, const ShaderOptions& options) {
-    const bool flat = shot.mode == ShotMode::Flat;
-    const bool hasOffset = m.offset.has_value() && (shot.offset || !options.specialise);
-    const bool general = !options.specialise;
+namespace {
 
+// The defines every material pass and surface pass share: shot mode, camera, light, the level
+// formula of a `resolution`-texel chain of `levels` levels, and what the scene lets fold.
+std::string sceneHeader(int resolution, int levels, float baseRadius, const Shot& shot, const ShaderOptions& options) {
+    const bool flat = shot.mode == ShotMode::Flat;
     std::string h = "#version 330 core\n";
     auto define = [&h](const char* name, const std::string& value) { h += fmt::format("#define {} {}\n", name, value); };
     define("FLAT", flat ? "1" : "0");
@@ -76,17 +77,11 @@ ShaderSources generateShaders(const Material& m, const Shot& shot, const ShaderO
     define("VIEW_OFFSET", shot.view == ShotView::Offset ? "1" : "0");
     define("VIEW_LATENT", shot.view == ShotView::Latent ? "1" : "0");
     define("VIEW_CONSTANT", shot.view == ShotView::Constant ? "1" : "0");
-    define("LATENT_CHANNEL", std::to_string(std::min(shot.latentChannel, m.pyramid.channels - 1)));
-    define("PYRAMID_RESOLUTION", std::to_string(m.pyramid.resolution));
-    define("PYRAMID_LEVELS", std::to_string(m.pyramid.levelCount()));
-    define("BASE_RADIUS", glslFloat(m.baseRadius));
+    define("PYRAMID_RESOLUTION", std::to_string(resolution));
+    define("PYRAMID_LEVELS", std::to_string(levels));
+    define("BASE_RADIUS", glslFloat(baseRadius));
     define("PIXEL_FILTER_SIGMA", glslFloat(kPixelFilterSigma));
-    define("LATENT_TEXTURES", std::to_string((m.pyramid.channels + 3) / 4));
-    define("HEAD_OUTPUTS", std::to_string(headOutputs(m.head)));
-    define("HEAD_YUV_EXP_SHADOW", m.head == Head::YuvExpShadow ? "1" : "0");
-    define("HAS_OFFSET", hasOffset ? "1" : "0");
-    define("OFFSET_ENABLED", general ? "uOffsetEnabled" : "true");
-    define("SHADOW_ENABLED", general ? "uShadowEnabled" : (shot.shadow ? "true" : "false"));
+    define("SHADOW_ENABLED", !options.specialise ? "uShadowEnabled" : (shot.shadow ? "true" : "false"));
     // The plane's frame is the same everywhere (docs/conventions.md): x = +X, y = -Z, z = +Y.
     const bool fold = options.specialise && options.foldSceneConstants && !flat && shot.mesh == "plane";
     define("PLANE_FRAME", fold ? "1" : "0");
@@ -99,10 +94,34 @@ ShaderSources generateShaders(const Material& m, const Shot& shot, const ShaderO
         define("CONST_WO", vec3Literal({d.x, -d.z, d.y}));
     }
     if (flat) {
-        define("FLAT_LEVEL", glslFloat(std::clamp(shot.level, 0.0f, float(m.pyramid.levelCount() - 1))));
+        define("FLAT_LEVEL", glslFloat(std::clamp(shot.level, 0.0f, float(levels - 1))));
         define("FLAT_WI", vec3Literal(directionFromXy(shot.wi)));
         define("FLAT_WO", vec3Literal(directionFromXy(shot.wo)));
     }
+    return h;
+}
+
+void addSurfacePass(ShaderSources& s, const std::string& header, const Shot& shot) {
+    s.vertex = "#version 330 core\n" + std::string(glsl::fullscreen_vert);
+    if (shot.mode == ShotMode::Flat) return;
+    s.surfaceVertex = "#version 330 core\n" + std::string(glsl::mesh_vert);
+    s.surfaceFragment = header + glsl::guards + glsl::frame + glsl::pyramid + glsl::surface_frag;
+}
+
+}  // namespace
+
+ShaderSources generateShaders(const Material& m, const Shot& shot, const ShaderOptions& options) {
+    const bool hasOffset = m.offset.has_value() && (shot.offset || !options.specialise);
+    const bool general = !options.specialise;
+
+    std::string h = sceneHeader(m.pyramid.resolution, m.pyramid.levelCount(), m.baseRadius, shot, options);
+    auto define = [&h](const char* name, const std::string& value) { h += fmt::format("#define {} {}\n", name, value); };
+    define("LATENT_CHANNEL", std::to_string(std::min(shot.latentChannel, m.pyramid.channels - 1)));
+    define("LATENT_TEXTURES", std::to_string((m.pyramid.channels + 3) / 4));
+    define("HEAD_OUTPUTS", std::to_string(headOutputs(m.head)));
+    define("HEAD_YUV_EXP_SHADOW", m.head == Head::YuvExpShadow ? "1" : "0");
+    define("HAS_OFFSET", hasOffset ? "1" : "0");
+    define("OFFSET_ENABLED", general ? "uOffsetEnabled" : "true");
 
     std::string f = h;
     f += glsl::guards;
@@ -126,15 +145,23 @@ ShaderSources generateShaders(const Material& m, const Shot& shot, const ShaderO
     f += generateNetwork(m.decoder, "void decoderNetwork(vec2 wi, vec2 wo, vec4 v[LATENT_TEXTURES], out float y[HEAD_OUTPUTS])",
                          in, outputs);
     f += glsl::decoder;
+    f += glsl::pass_inputs;
     f += glsl::neumip_frag;
 
     ShaderSources s;
-    s.vertex = "#version 330 core\n" + std::string(glsl::fullscreen_vert);
     s.fragment = std::move(f);
-    if (!flat) {
-        s.surfaceVertex = "#version 330 core\n" + std::string(glsl::mesh_vert);
-        s.surfaceFragment = h + glsl::guards + glsl::frame + glsl::pyramid + glsl::surface_frag;
-    }
+    addSurfacePass(s, h, shot);
+    return s;
+}
+
+ShaderSources generateClassicShaders(const ClassicMaterial& m, const Shot& shot, const ShaderOptions& options) {
+    std::string h = sceneHeader(m.maps.resolution, m.maps.levelCount(), m.baseRadius, shot, options);
+    h += fmt::format("#define LATENT_TEXTURES {}\n", (m.maps.channels + 3) / 4);
+    h += fmt::format("#define POM_DEPTH {}\n#define POM_MIN_STEPS {}\n#define POM_MAX_STEPS {}\n", glslFloat(m.depth),
+                     kClassicMinSteps, kClassicMaxSteps);
+    ShaderSources s;
+    s.fragment = h + glsl::guards + glsl::frame + glsl::pyramid + glsl::brdf + glsl::pass_inputs + glsl::classic_frag;
+    addSurfacePass(s, h, shot);
     return s;
 }
 

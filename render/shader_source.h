@@ -4,6 +4,7 @@
 // What the scene does not need is left out (docs/rendering.md, "Specialisation").
 #include <string>
 
+#include "material/classic_material.h"
 #include "material/material.h"
 #include "scene/scene.h"
 
@@ -31,6 +32,13 @@ struct ShaderSources {
 // (mode, mesh vs flat, light and camera type, view, enabled modules, weights), so it is also
 // the key of the program cache.
 ShaderSources generateShaders(const Material& material, const Shot& shot, const ShaderOptions& options = {});
+
+// Parallax occlusion mapping steps of the classic baseline: 8 head-on, 64 at grazing angles.
+inline constexpr int kClassicMinSteps = 8, kClassicMaxSteps = 64;
+
+// GLSL of the classic baseline (glsl/classic.frag) for `shot`; the same surface pass and level
+// formula as generateShaders, so both see the same uv, level and directions.
+ShaderSources generateClassicShaders(const ClassicMaterial& material, const Shot& shot, const ShaderOptions& options = {});
 
 // Straight-line GLSL for one network: `signature` is the function head, `inputs` the GLSL
 // expressions of its inputs in order, `outputs` the assignment heads ("y[0] =", "float r =")

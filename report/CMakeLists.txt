@@ -8,6 +8,6 @@ target_include_directories(neumip_report_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(neumip_report_lib PUBLIC neumip_imaging neumip_scene neumip_material neumip_reference_lib fmt::fmt nlohmann_json::nlohmann_json)
 
 add_executable(neumip-report main.cpp)
-target_link_libraries(neumip-report PRIVATE neumip_report_lib neumip_render CLI11::CLI11)
+target_link_libraries(neumip-report PRIVATE neumip_report_lib neumip_classic neumip_render CLI11::CLI11)
 target_compile_definitions(neumip-report PRIVATE NEUMIP_REFERENCE="$<TARGET_FILE:neumip-reference>" NEUMIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(neumip-report neumip-reference)

@@ -17,6 +17,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "classic/classic_bake.h"
 #include "gl/context.h"
 #include "imaging/metrics.h"
 #include "imaging/periodic_blur.h"
@@ -37,7 +38,11 @@ struct MaterialEntry {
     fs::path folder;
     Material material;
     std::string panel;  // the material source's stem: materials from one source share a panel
+    bool sizeVariant = false;  // from materials/variants/: in the variant table and plot only
     std::unique_ptr<Renderer> half, full;
+    // The classic baseline baked from the source, held by the panel's first material.
+    std::unique_ptr<ClassicMaterial> classic;
+    std::unique_ptr<Renderer> classicRenderer;
 };
 
 struct Variant {
@@ -106,7 +111,9 @@ int main(int argc, char** argv) {
     ref.rendererCode = fs::path(NEUMIP_SOURCE_DIR) / "reference";
     int frames = 11, warmup = 2, timingSize = 512;
     bool noiseFloor = true;
-    app.add_option("--materials", materialFolders, "trained material folders (default: every materials/*.neumip)");
+    int classicRays = 4;
+    app.add_option("--materials", materialFolders, "trained material folders (default: materials/*.neumip, materials/variants/*.neumip)");
+    app.add_option("--classic-rays", classicRays, "rays per texel and axis when baking the classic baseline's maps")->check(CLI::Range(1, 16));
     app.add_option("--views", viewsFile, "evaluation views (plane, orthographic)")->check(CLI::ExistingFile);
     app.add_option("--flat", flatFile, "flat direction pairs for the per-level error")->check(CLI::ExistingFile);
     app.add_option("--out", outFolder, "where report.md and results.csv go");
@@ -127,9 +134,14 @@ int main(int argc, char** argv) {
 
     try {
         if (materialFolders.empty()) {
-            for (const auto& e : fs::directory_iterator("materials"))
-                if (e.path().extension() == ".neumip" && fs::exists(e.path() / "material.json")) materialFolders.push_back(e.path().string());
-            std::sort(materialFolders.begin(), materialFolders.end());
+            for (const char* dir : {"materials", "materials/variants"}) {
+                std::vector<std::string> found;
+                if (fs::is_directory(dir))
+                    for (const auto& e : fs::directory_iterator(dir))
+                        if (e.path().extension() == ".neumip" && fs::exists(e.path() / "material.json")) found.push_back(e.path().string());
+                std::sort(found.begin(), found.end());
+                materialFolders.insert(materialFolders.end(), found.begin(), found.end());
+            }
         }
         if (materialFolders.empty()) throw std::runtime_error("no trained materials (materials/*.neumip)");
         ref.folder = cacheFolder;
@@ -146,7 +158,18 @@ int main(int argc, char** argv) {
             m->folder = folder;
             m->material = loadMaterial(folder);
             m->name = m->material.name;
-            m->panel = reference::resolveSourcePath(folder).stem().string();
+            const fs::path source = reference::resolveSourcePath(folder);
+            m->panel = source.stem().string();
+            m->sizeVariant = fs::path(folder).lexically_normal().parent_path().filename() == "variants";
+            const bool firstOfPanel = std::none_of(materials.begin(), materials.end(), [&](auto& o) { return o->panel == m->panel; });
+            if (firstOfPanel) {
+                const auto bakeStart = std::chrono::steady_clock::now();
+                m->classic = std::make_unique<ClassicMaterial>(
+                    bakeClassic(reference::loadSource(source), m->material.pyramid.resolution, classicRays));
+                m->classicRenderer = std::make_unique<Renderer>(*context);
+                m->classicRenderer->setMaterial(*m->classic);
+                std::fprintf(stderr, "classic maps of %s baked (%.1f s)\n", m->panel.c_str(), secondsSince(bakeStart));
+            }
             m->half = std::make_unique<Renderer>(*context);
             m->half->setMaterial(m->material, LatentPrecision::Half);
             m->full = std::make_unique<Renderer>(*context);
@@ -163,6 +186,7 @@ int main(int argc, char** argv) {
             variants.push_back({m.get(), "float latents", m->full.get(), {}});
             variants.push_back({m.get(), "general shader", m->half.get(), {.specialise = false}});
             if (m->material.offset) variants.push_back({m.get(), "offset off", m->half.get(), {}, false});
+            if (m->classic) variants.push_back({m.get(), "classic POM", m->classicRenderer.get(), {}});
         }
 
         // References: per view (seed 1, and seed 2 for the noise floor) and per flat pair.
@@ -344,14 +368,20 @@ int main(int argc, char** argv) {
            << "The trainer exports the latents as half floats (`pyramid.exr`, `offset.exr`), so RGBA16F textures hold them exactly and "
               "the two precisions differ only by what the GL pipeline does with them; 0 means bit-identical images.\n\n";
 
-        md << "## Per view: linear PSNR (dB) of the full model, the model without offset, and the reference noise\n\n";
+        // The per-view and per-level tables: the shipped materials' full model, offset off and the
+        // classic baseline (the size variants are in the variant table and the plot).
+        auto detailed = [](const Variant& v) {
+            return !v.material->sizeVariant && (v.name == "NeuMIP" || v.name == "offset off" || v.name == "classic POM");
+        };
+        auto columnName = [](const Variant& v) { return v.material->name + (v.name == "NeuMIP" ? "" : " (" + v.name + ")"); };
+        md << "## Per view: linear PSNR (dB) of the full model, the model without offset, the classic baseline and the reference noise\n\n";
         md << "| view | tilt ° | texels/pixel | GL level |";
         for (const Variant& v : variants)
-            if (v.name == "NeuMIP" || v.name == "offset off") md << " " << v.material->name << (v.name == "NeuMIP" ? "" : " (offset off)") << " |";
+            if (detailed(v)) md << " " << columnName(v) << " |";
         for (const auto& [panel, n] : noise) md << " " << panel << " 2nd seed |";
         md << "\n|---|---:|---:|---:|";
         for (const Variant& v : variants)
-            if (v.name == "NeuMIP" || v.name == "offset off") md << "---:|";
+            if (detailed(v)) md << "---:|";
         for (size_t k = 0; k < noise.size(); ++k) md << "---:|";
         md << "\n";
         const Material& first = materials.front()->material;
@@ -359,7 +389,7 @@ int main(int argc, char** argv) {
             md << fmt::format("| {} | {:.0f} | {:.3g} | {:.2f} |", views[k].name, planeTiltDegrees(views[k]),
                               planeTexelsPerPixel(views[k], first.pyramid.resolution), planeShotLevel(views[k], first));
             for (const Variant& v : variants)
-                if (v.name == "NeuMIP" || v.name == "offset off") md << fmt::format(" {:.2f} |", v.views[k].psnrLinear);
+                if (detailed(v)) md << fmt::format(" {:.2f} |", v.views[k].psnrLinear);
             for (const auto& [panel, n] : noise) md << fmt::format(" {:.2f} |", n[k].psnrLinear);
             md << "\n";
         }
@@ -370,18 +400,18 @@ int main(int argc, char** argv) {
         md << "| level | σ (texels) |";
         size_t maxLevels = 0;
         for (const Variant& v : variants)
-            if (v.name == "NeuMIP" || v.name == "offset off") {
-                md << " " << v.material->name << (v.name == "NeuMIP" ? "" : " (offset off)") << " |";
+            if (detailed(v)) {
+                md << " " << columnName(v) << " |";
                 maxLevels = std::max(maxLevels, v.levels.size());
             }
         md << "\n|---:|---:|";
         for (const Variant& v : variants)
-            if (v.name == "NeuMIP" || v.name == "offset off") md << "---:|";
+            if (detailed(v)) md << "---:|";
         md << "\n";
         for (size_t l = 0; l < maxLevels; ++l) {
             md << fmt::format("| {} | {:g} |", l, first.baseRadius * std::exp2(double(l)));
             for (const Variant& v : variants)
-                if (v.name == "NeuMIP" || v.name == "offset off") md << (l < v.levels.size() ? fmt::format(" {:.2f} |", v.levels[l].psnrLinear) : " |");
+                if (detailed(v)) md << (l < v.levels.size() ? fmt::format(" {:.2f} |", v.levels[l].psnrLinear) : " |");
             md << "\n";
         }
         md << "\n";

@@ -2,7 +2,8 @@
 # Trains the shipped materials from the reference datasets, one after another, each by one
 # seeded command (docs/training.md). The commands are printed before they run.
 #
-#   scripts/train-materials.sh [NAME ...]     default: all five, in the order below
+#   scripts/train-materials.sh [NAME ...]     default: the five shipped materials
+#   scripts/train-materials.sh variants       the report's size variants (materials/variants/)
 #
 # Environment: BUILD (build folder holding train/neumip-train, default build-train), THREADS
 # (default 1: measured faster than 2 on this machine, docs/training.md).
@@ -22,19 +23,35 @@ declare -A EXTRA=([cliff]="" [specular]="--loss mse+l1" [wool]="" [wool_twisted]
                   [wool_twisted_nooffset]="--no-offset")
 # Training-time budget in minutes: specular was still improving after 10 minutes.
 declare -A MINUTES=([cliff]=10 [specular]=20 [wool]=10 [wool_twisted]=10 [wool_twisted_nooffset]=10)
+declare -A OUTDIR=()
+
+# Size variants of wool_twisted for the report's error-against-time plot (docs/report.md): the
+# same data, seed and budget, one size changed. --hidden sets both networks' width.
+VARIANTS=(wool_twisted_h16 wool_twisted_h48 wool_twisted_c4 wool_twisted_c12)
+declare -A VARIANT_SIZE=([wool_twisted_h16]="--hidden 16" [wool_twisted_h48]="--hidden 48"
+                         [wool_twisted_c4]="--channels 4" [wool_twisted_c12]="--channels 12")
+for v in "${VARIANTS[@]}"; do
+  DATASET[$v]=wool_twisted; EXTRA[$v]="${VARIANT_SIZE[$v]}"; MINUTES[$v]=10; OUTDIR[$v]=materials/variants
+done
 declare -A DESCRIPTION=(
   [cliff]="Layered cliff rock heightfield, trained from the reference renderer (full NeuMIP model)"
   [specular]="Smooth bumps of polished copper, trained with MSE + 0.1 L1 (full NeuMIP model)"
   [wool]="Plain weave of straight red and cream yarns (full NeuMIP model)"
   [wool_twisted]="Plain weave of three-ply twisted yarns: deep relief and parallax (full NeuMIP model)"
-  [wool_twisted_nooffset]="Twisted-yarn weave without the neural offset (the paper's baseline neural MBTF)")
+  [wool_twisted_nooffset]="Twisted-yarn weave without the neural offset (the paper's baseline neural MBTF)"
+  [wool_twisted_h16]="wool_twisted with 16-wide networks (report size variant)"
+  [wool_twisted_h48]="wool_twisted with 48-wide networks (report size variant)"
+  [wool_twisted_c4]="wool_twisted with 4 latent channels (report size variant)"
+  [wool_twisted_c12]="wool_twisted with 12 latent channels (report size variant)")
 
 names=("$@")
 [ ${#names[@]} -gt 0 ] || names=(cliff specular wool wool_twisted wool_twisted_nooffset)
-mkdir -p docs/training "$BUILD/checkpoints"
+[ "${names[*]}" != variants ] || names=("${VARIANTS[@]}")
+mkdir -p docs/training "$BUILD/checkpoints" materials/variants
 for name in "${names[@]}"; do
   [ -n "${DATASET[$name]+x}" ] || { echo "unknown material $name" >&2; exit 2; }
-  cmd=("$TRAIN" "datasets/${DATASET[$name]}" --out "materials/$name.neumip" --name "$name"
+  out="${OUTDIR[$name]:-materials}/$name.neumip"
+  cmd=("$TRAIN" "datasets/${DATASET[$name]}" --out "$out" --name "$name"
        --description "${DESCRIPTION[$name]}" $COMMON --max-minutes "${MINUTES[$name]}" ${EXTRA[$name]}
        --log "docs/training/$name.csv" --checkpoint "$BUILD/checkpoints/$name.ckpt")
   echo "+ ${cmd[*]}"

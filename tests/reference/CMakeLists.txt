@@ -6,3 +6,8 @@ foreach(name shading_test shadow_test periodicity_test footprint_blur_test deter
 endforeach()
 # The shipped material sources, for the tests that check them.
 target_compile_definitions(reference_periodicity_test PRIVATE NEUMIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The classic baseline's maps and shader against the reference's definitions (needs GL too).
+add_executable(reference_classic_bake_test classic_bake_test.cpp)
+target_include_directories(reference_classic_bake_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/render)
+target_link_libraries(reference_classic_bake_test PRIVATE neumip_classic neumip_render GTest::gtest_main)
+gtest_discover_tests(reference_classic_bake_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS "reference;gl")
