@@ -183,6 +183,7 @@ int main(int argc, char** argv) {
         std::vector<Variant> variants;
         for (auto& m : materials) {
             variants.push_back({m.get(), "NeuMIP", m->half.get(), {}});
+            if (m->sizeVariant) continue;  // a size variant answers one question: its error for its time
             variants.push_back({m.get(), "float latents", m->full.get(), {}});
             variants.push_back({m.get(), "general shader", m->half.get(), {.specialise = false}});
             if (m->material.offset) variants.push_back({m.get(), "offset off", m->half.get(), {}, false});
@@ -252,10 +253,10 @@ int main(int argc, char** argv) {
         // Half against float latents: the worst pixel and the worst image over views and levels.
         double worstAbs = 0.0, worstPsnr = INFINITY;
         std::string worstAbsWhere = "every image identical", worstPsnrWhere = "every image identical";
-        for (size_t a = 0; a < variants.size(); ++a) {
-            if (variants[a].name != "NeuMIP") continue;
+        for (size_t a = 0; a + 1 < variants.size(); ++a) {
+            if (variants[a].name != "NeuMIP" || variants[a + 1].name != "float latents") continue;
             const Variant& h = variants[a];
-            const Variant& f = variants[a + 1];  // "float latents" follows "NeuMIP"
+            const Variant& f = variants[a + 1];  // the same material's, pushed right after
             auto compare = [&](const Image& x, const Image& y, const std::string& where) {
                 const double d = maxAbsDifference(x, y), p = psnr(x, y, 1.0);
                 if (d > worstAbs) worstAbs = d, worstAbsWhere = where;
@@ -367,6 +368,29 @@ int main(int argc, char** argv) {
                           worstPsnr, worstPsnrWhere)
            << "The trainer exports the latents as half floats (`pyramid.exr`, `offset.exr`), so RGBA16F textures hold them exactly and "
               "the two precisions differ only by what the GL pipeline does with them; 0 means bit-identical images.\n\n";
+
+        // Sizes: each size variant beside the shipped material of its source.
+        if (std::any_of(materials.begin(), materials.end(), [](auto& m) { return m->sizeVariant; })) {
+            md << "## Model sizes (same data, seed and 10-minute budget; one size changed)\n\n"
+               << "| material | latent channels | RGBA fetches per lookup | network width | decoder multiply-adds | offset multiply-adds "
+                  "| ms/frame | CPU ms | PSNR linear | PSNR sRGB | SSIM | level 0 / 3 / 7 (flat, linear) |\n"
+               << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
+            for (const Variant& v : variants) {
+                if (v.name != "NeuMIP") continue;
+                const Material& mat = v.material->material;
+                const bool panelHasSizes = std::any_of(materials.begin(), materials.end(),
+                                                       [&](auto& o) { return o->sizeVariant && o->panel == v.material->panel; });
+                if (!panelHasSizes || (!v.material->sizeVariant && v.material->name != v.material->panel)) continue;
+                const ErrorMeasures e = mean(v.views);
+                auto level = [&](size_t l) { return l < v.levels.size() ? fmt::format("{:.2f}", v.levels[l].psnrLinear) : std::string("–"); };
+                md << fmt::format("| {} | {} | {} | {} | {} | {} | {:.1f} | {:.1f} | {:.2f} | {:.2f} | {:.4f} | {} / {} / {} |\n", mat.name,
+                                  mat.pyramid.channels, (mat.pyramid.channels + 3) / 4,
+                                  mat.decoder.layers.size() > 1 ? mat.decoder.layers.front().outputs : 0, mat.decoder.multiplyAdds(),
+                                  mat.offset ? mat.offset->network.multiplyAdds() : 0, median(v.wall), median(v.cpu), e.psnrLinear,
+                                  e.psnrSrgb, e.ssim, level(0), level(3), level(7));
+            }
+            md << "\n";
+        }
 
         // The per-view and per-level tables: the shipped materials' full model, offset off and the
         // classic baseline (the size variants are in the variant table and the plot).

@@ -22,7 +22,7 @@ def main(results, out):
     floor = [number(r["ms_per_frame"]) for r in rows if r["row"] == "floor"]
     panels = sorted({r["panel"] for r in means})
     fig, axes = plt.subplots(1, len(panels), figsize=(4.2 * len(panels), 5.6), squeeze=False)
-    markers = {"NeuMIP": "o", "float latents": "s", "general shader": "D", "offset off": "v"}
+    markers = {"NeuMIP": "o", "float latents": "s", "general shader": "D", "offset off": "v", "classic POM": "*"}
     for ax, panel in zip(axes[0], panels):
         ys = []
         for k, r in enumerate(r for r in means if r["panel"] == panel and r["material"] != "reference"):

@@ -14,7 +14,7 @@ THREADS=${THREADS:-1}
 TRAIN="$BUILD/train/neumip-train"
 
 # The shipped configuration: 256² pyramid, 8 levels, 7 channels, 4 x 25 networks (defaults).
-COMMON="--resolution 256 --base-radius 0.5 --levels 8 --channels 7 --seed 1 --threads $THREADS"
+COMMON="--resolution 256 --base-radius 0.5 --levels 8 --seed 1 --threads $THREADS"
 COMMON+=" --iterations 30000 --batch 16384 --lr 3e-3 --final-lr 3e-4"
 
 declare -A DATASET=([cliff]=cliff [specular]=specular [wool]=wool [wool_twisted]=wool_twisted
@@ -28,10 +28,10 @@ declare -A OUTDIR=()
 # Size variants of wool_twisted for the report's error-against-time plot (docs/report.md): the
 # same data, seed and budget, one size changed. --hidden sets both networks' width.
 VARIANTS=(wool_twisted_h16 wool_twisted_h48 wool_twisted_c4 wool_twisted_c12)
-declare -A VARIANT_SIZE=([wool_twisted_h16]="--hidden 16" [wool_twisted_h48]="--hidden 48"
-                         [wool_twisted_c4]="--channels 4" [wool_twisted_c12]="--channels 12")
+declare -A VARIANT_SIZE=([wool_twisted_h16]="--hidden 16" [wool_twisted_h48]="--hidden 48")
+declare -A CHANNELS=([wool_twisted_c4]=4 [wool_twisted_c12]=12)
 for v in "${VARIANTS[@]}"; do
-  DATASET[$v]=wool_twisted; EXTRA[$v]="${VARIANT_SIZE[$v]}"; MINUTES[$v]=10; OUTDIR[$v]=materials/variants
+  DATASET[$v]=wool_twisted; EXTRA[$v]="${VARIANT_SIZE[$v]:-}"; MINUTES[$v]=10; OUTDIR[$v]=materials/variants
 done
 declare -A DESCRIPTION=(
   [cliff]="Layered cliff rock heightfield, trained from the reference renderer (full NeuMIP model)"
@@ -52,7 +52,7 @@ for name in "${names[@]}"; do
   [ -n "${DATASET[$name]+x}" ] || { echo "unknown material $name" >&2; exit 2; }
   out="${OUTDIR[$name]:-materials}/$name.neumip"
   cmd=("$TRAIN" "datasets/${DATASET[$name]}" --out "$out" --name "$name"
-       --description "${DESCRIPTION[$name]}" $COMMON --max-minutes "${MINUTES[$name]}" ${EXTRA[$name]}
+       --description "${DESCRIPTION[$name]}" $COMMON --channels "${CHANNELS[$name]:-7}" --max-minutes "${MINUTES[$name]}" ${EXTRA[$name]}
        --log "docs/training/$name.csv" --checkpoint "$BUILD/checkpoints/$name.ckpt")
   echo "+ ${cmd[*]}"
   "${cmd[@]}"
