@@ -10,6 +10,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <memory>
 #include <vector>
@@ -300,6 +301,59 @@ int main(int argc, char** argv) {
                 v->cpu.push_back(processCpuMs() - cpu0);
             }
         const double floorMs = median(floor.wall), floorCpu = median(floor.cpu);
+
+        // What specialisation saves, per scene: the general and the specialised shader of the first
+        // material with an offset module, interleaved like the variants.
+        struct SpecialisationScene {
+            std::string name;
+            Shot shot;
+            std::vector<double> generalMs, specialisedMs, generalCpu, specialisedCpu;
+        };
+        std::vector<SpecialisationScene> specialisation;
+        const auto withOffset = std::find_if(materials.begin(), materials.end(), [](auto& m) { return m->material.offset.has_value(); });
+        if (withOffset != materials.end()) {
+            const MaterialEntry& m = **withOffset;
+            Shot base = *timed;
+            base.material = m.folder;
+            base.width = base.height = timingSize;
+            auto add = [&](const std::string& name, const std::function<void(Shot&)>& change) {
+                Shot s = base;
+                change(s);
+                specialisation.push_back({name, s, {}, {}, {}, {}});
+            };
+            add("plane, orthographic, directional light", [](Shot&) {});
+            add("plane, orthographic, offset off", [](Shot& s) { s.offset = false; });
+            add("plane, orthographic, shadow off", [](Shot& s) { s.shadow = false; });
+            add("plane, perspective, point light", [](Shot& s) {
+                s.camera = Camera{};
+                s.light.type = Light::Type::Point;
+                s.light.position = {1.0f, 2.0f, 1.0f};
+            });
+            add("sphere, perspective, point light", [](Shot& s) {
+                s.mesh = "sphere";
+                s.camera = Camera{};
+                s.light.type = Light::Type::Point;
+                s.light.position = {1.0f, 2.0f, 1.0f};
+            });
+            add("flat, level 2 (no level computation)", [](Shot& s) {
+                s.mode = ShotMode::Flat;
+                s.level = 2.0f;
+                s.wi = {0.3f, 0.4f};
+                s.wo = {-0.2f, 0.1f};
+            });
+            const ShaderOptions general{.specialise = false}, specialised{.specialise = true, .foldSceneConstants = true};
+            for (SpecialisationScene& sc : specialisation)
+                for (int k = 0; k <= warmup; ++k) m.half->draw(sc.shot, general), m.half->draw(sc.shot, specialised);
+            for (int k = 0; k < frames; ++k)
+                for (SpecialisationScene& sc : specialisation) {
+                    double cpu0 = processCpuMs();
+                    sc.generalMs.push_back(m.half->draw(sc.shot, general));
+                    sc.generalCpu.push_back(processCpuMs() - cpu0);
+                    cpu0 = processCpuMs();
+                    sc.specialisedMs.push_back(m.half->draw(sc.shot, specialised));
+                    sc.specialisedCpu.push_back(processCpuMs() - cpu0);
+                }
+        }
         std::fprintf(stderr, "timing done (%.0f s)\n", secondsSince(runStart));
 
         // CSV: one row per (variant, view), per (variant, level) and the per-variant means.
@@ -330,6 +384,12 @@ int main(int argc, char** argv) {
             for (size_t k = 0; k < views.size(); ++k) row(panel, "reference", "reference, 2nd seed", "view", views[k].name, planeTiltDegrees(views[k]), nan, nan, n[k], nan, nan);
         }
         row("", "", "trivial shader", "floor", "", nan, nan, nan, {nan, nan, nan}, floorMs, floorCpu);
+        for (const SpecialisationScene& sc : specialisation) {
+            const MaterialEntry& m = **withOffset;
+            row(m.panel, m.name, "general shader", "specialisation", sc.name, nan, nan, nan, {nan, nan, nan}, median(sc.generalMs), median(sc.generalCpu));
+            row(m.panel, m.name, "specialised shader", "specialisation", sc.name, nan, nan, nan, {nan, nan, nan}, median(sc.specialisedMs),
+                median(sc.specialisedCpu));
+        }
         csv.close();
 
         // Markdown.
@@ -368,6 +428,22 @@ int main(int argc, char** argv) {
                           worstPsnr, worstPsnrWhere)
            << "The trainer exports the latents as half floats (`pyramid.exr`, `offset.exr`), so RGBA16F textures hold them exactly and "
               "the two precisions differ only by what the GL pipeline does with them; 0 means bit-identical images.\n\n";
+
+        if (!specialisation.empty()) {
+            const std::string name = (*withOffset)->name;
+            md << "## Leaving out what a scene does not need: general against specialised shader, per scene\n\n"
+               << fmt::format("`{}` at {}² (flat: {}²), {} interleaved frames; the specialised shader leaves out the offset module when the "
+                              "scene switches it off, the shadow factor when off, the level computation of a flat shot, and folds the plane's "
+                              "frame and fixed light and view directions (docs/rendering.md, \"Specialisation\"). Same images "
+                              "(tests/render/specialisation_test.cpp).\n\n",
+                              name, timingSize, (*withOffset)->material.pyramid.resolution, frames)
+               << "| scene | general ms | specialised ms | saved ms | saved CPU ms | saved % (CPU) |\n|---|---:|---:|---:|---:|---:|\n";
+            for (const SpecialisationScene& sc : specialisation) {
+                const double g = median(sc.generalMs), sp = median(sc.specialisedMs), gc = median(sc.generalCpu), sc2 = median(sc.specialisedCpu);
+                md << fmt::format("| {} | {:.1f} | {:.1f} | {:.1f} | {:.1f} | {:.0f} % |\n", sc.name, g, sp, g - sp, gc - sc2, 100.0 * (gc - sc2) / gc);
+            }
+            md << "\n";
+        }
 
         // Sizes: each size variant beside the shipped material of its source.
         if (std::any_of(materials.begin(), materials.end(), [](auto& m) { return m->sizeVariant; })) {
