@@ -52,6 +52,16 @@ std::vector<std::string> latentInputs(const std::string& array, int channels) {
     return names;
 }
 
+// Samplers prefix0 .. prefix{n-1} and `function`(uv, level, out vec4 v[arraySize]) reading each
+// RGBA texture once with textureLod: only the fetches the channel count needs.
+std::string textureSetGlsl(const std::string& prefix, int textures, const std::string& function, const std::string& arraySize) {
+    std::string code;
+    for (int k = 0; k < textures; ++k) code += fmt::format("uniform sampler2D {}{};\n", prefix, k);
+    code += fmt::format("void {}(vec2 uv, float level, out vec4 v[{}]) {{\n", function, arraySize);
+    for (int k = 0; k < textures; ++k) code += fmt::format("    v[{}] = textureLod({}{}, uv, level);\n", k, prefix, k);
+    return code + "}\n";
+}
+
 std::string vec3Literal(glm::vec3 v) {
     return fmt::format("vec3({}, {}, {})", glslFloat(v.x), glslFloat(v.y), glslFloat(v.z));
 }
@@ -127,6 +137,7 @@ ShaderSources generateShaders(const Material& m, const Shot& shot, const ShaderO
     f += glsl::guards;
     f += glsl::frame;
     f += glsl::pyramid;
+    f += textureSetGlsl("uPyramid", (m.pyramid.channels + 3) / 4, "samplePyramid", "LATENT_TEXTURES");
     if (hasOffset) {
         const OffsetModule& off = *m.offset;
         f += fmt::format("#define OFFSET_TEXTURES {}\n#define OFFSET_LEVELS {}\n#define OFFSET_MIN_COS {}\n",
@@ -135,6 +146,7 @@ ShaderSources generateShaders(const Material& m, const Shot& shot, const ShaderO
         in.insert(in.end(), {"wo.x", "wo.y"});
         f += generateNetwork(off.network, "float offsetNetwork(vec4 t[OFFSET_TEXTURES], vec2 wo)", in, {"float r ="},
                              "    return r;\n");
+        f += textureSetGlsl("uOffset", (off.texture.channels + 3) / 4, "sampleOffsetTexture", "OFFSET_TEXTURES");
         f += glsl::offset;
     }
     std::vector<std::string> in{"wi.x", "wi.y", "wo.x", "wo.y"};
@@ -160,7 +172,9 @@ ShaderSources generateClassicShaders(const ClassicMaterial& m, const Shot& shot,
     h += fmt::format("#define POM_DEPTH {}\n#define POM_MIN_STEPS {}\n#define POM_MAX_STEPS {}\n", glslFloat(m.depth),
                      kClassicMinSteps, kClassicMaxSteps);
     ShaderSources s;
-    s.fragment = h + glsl::guards + glsl::frame + glsl::pyramid + glsl::brdf + glsl::pass_inputs + glsl::classic_frag;
+    s.fragment = h + glsl::guards + glsl::frame + glsl::pyramid +
+                 textureSetGlsl("uPyramid", (m.maps.channels + 3) / 4, "samplePyramid", "LATENT_TEXTURES") + glsl::brdf +
+                 glsl::pass_inputs + glsl::classic_frag;
     addSurfacePass(s, h, shot);
     return s;
 }
