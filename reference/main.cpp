@@ -25,6 +25,8 @@ int main(int argc, char** argv) {
     datasetCommand->add_option("--spp", dataset.spp, "paths per pixel")->check(CLI::Range(1, 1 << 20));
     datasetCommand->add_option("--bounces", dataset.bounces, "indirect bounces (0: direct light only)")->check(CLI::Range(0, 64));
     datasetCommand->add_option("--seed", dataset.seed, "seed of directions and samples");
+    datasetCommand->add_option("--max-disk-radius", dataset.maxDiskRadius, "largest |xy| of a drawn direction (0.95: 18° above the horizon)")
+        ->check(CLI::Range(0.0, 0.999));
     datasetCommand->add_option("--threads", dataset.threads, "worker threads")->check(CLI::Range(1, 256));
     datasetCommand->add_flag("!--no-progress", dataset.progress, "no progress bar");
 

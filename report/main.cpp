@@ -445,6 +445,52 @@ int main(int argc, char** argv) {
             md << "\n";
         }
 
+        // Inside and outside the directions the materials were trained on: the decoder extrapolates
+        // outside, the classic baseline does not care.
+        {
+            double radius = 0.95;  // the shipped datasets' max_disk_radius, read back where possible
+            std::string radiusFrom = "default of `neumip-reference dataset`";
+            const nlohmann::json& t = materials.front()->material.training;
+            if (t.is_object() && t.contains("dataset")) {
+                std::ifstream in(fs::path(t["dataset"].get<std::string>()) / "dataset.json");
+                if (in) {
+                    const nlohmann::json d = nlohmann::json::parse(in, nullptr, false);
+                    if (d.is_object() && d.contains("max_disk_radius")) radius = d["max_disk_radius"].get<double>(), radiusFrom = t["dataset"].get<std::string>();
+                }
+            }
+            auto diskRadius = [](glm::vec3 d) {  // |xy| in the plane's local frame (its normal is +y)
+                d = glm::normalize(d);
+                return std::sqrt(std::max(0.0f, 1.0f - d.y * d.y));
+            };
+            std::vector<bool> inside;
+            std::string outsideNames;
+            for (const Shot& v : views) {
+                const bool in = diskRadius(v.light.direction) <= radius + 1e-6 && diskRadius(v.camera.position - v.camera.target) <= radius + 1e-6;
+                inside.push_back(in);
+                if (!in) outsideNames += (outsideNames.empty() ? "" : ", ") + v.name;
+            }
+            md << "## Inside and outside the training directions\n\n"
+               << fmt::format("Mean linear PSNR (dB) over the views whose ωi and ωo both lie inside the shipped datasets' direction disk "
+                              "(|xy| ≤ {:g}, i.e. at least {:.0f}° above the horizon; from {}) and over the others ({}), where a decoder "
+                              "trained on that disk extrapolates. `wool_twisted_wide` was trained on |xy| ≤ 0.99.\n\n",
+                              radius, std::asin(std::sqrt(1.0 - radius * radius)) * 180.0 / M_PI, radiusFrom, outsideNames)
+               << "| material | variant | inside: linear | inside: sRGB | outside: linear | outside: sRGB |\n|---|---|---:|---:|---:|---:|\n";
+            for (const Variant& v : variants) {
+                if (v.name == "float latents" || v.name == "general shader") continue;  // same images as NeuMIP
+                ErrorMeasures in, out;
+                int nIn = 0, nOut = 0;
+                for (size_t k = 0; k < views.size(); ++k) {
+                    ErrorMeasures& e = inside[k] ? in : out;
+                    e.psnrLinear += v.views[k].psnrLinear;
+                    e.psnrSrgb += v.views[k].psnrSrgb;
+                    ++(inside[k] ? nIn : nOut);
+                }
+                md << fmt::format("| {} | {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} |\n", v.material->name, v.name, in.psnrLinear / std::max(nIn, 1),
+                                  in.psnrSrgb / std::max(nIn, 1), out.psnrLinear / std::max(nOut, 1), out.psnrSrgb / std::max(nOut, 1));
+            }
+            md << "\n";
+        }
+
         // Sizes: each size variant beside the shipped material of its source.
         if (std::any_of(materials.begin(), materials.end(), [](auto& m) { return m->sizeVariant; })) {
             md << "## Model sizes (same data, seed and 10-minute budget; one size changed)\n\n"

@@ -21,13 +21,18 @@ def main(results, out):
     means = [r for r in rows if r["row"] == "mean"]
     floor = [number(r["ms_per_frame"]) for r in rows if r["row"] == "floor"]
     panels = sorted({r["panel"] for r in means})
-    fig, axes = plt.subplots(1, len(panels), figsize=(4.2 * len(panels), 5.6), squeeze=False)
+    columns = 2
+    rows_n = (len(panels) + columns - 1) // columns
+    fig, axes = plt.subplots(rows_n, columns, figsize=(8.0 * columns, 4.6 * rows_n), squeeze=False)
+    palette = plt.get_cmap("tab20").colors
     markers = {"NeuMIP": "o", "float latents": "s", "general shader": "D", "offset off": "v", "classic POM": "*"}
-    for ax, panel in zip(axes[0], panels):
+    for ax in axes.flat[len(panels):]:
+        ax.axis("off")
+    for ax, panel in zip(axes.flat, panels):
         ys = []
         for k, r in enumerate(r for r in means if r["panel"] == panel and r["material"] != "reference"):
             ms = number(r["ms_per_frame"])
-            colour = f"C{k}"
+            colour = palette[(2 * k) % 20 + (2 * k) // 20 % 2]
             label = f'{r["material"]}: {r["variant"]}'
             marker = markers.get(r["variant"], "o")
             ax.plot(ms, number(r["psnr_linear_db"]), marker, color=colour, label=label)
@@ -48,7 +53,7 @@ def main(results, out):
         ax.set_ylabel("PSNR dB (filled: linear, hollow: sRGB)")
         ax.set_xlim(left=0)
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=1, frameon=False)
+        ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), ncol=1, frameon=False)
     fig.tight_layout()
     fig.savefig(out, dpi=110)
 

@@ -27,12 +27,17 @@ declare -A OUTDIR=()
 
 # Size variants of wool_twisted for the report's error-against-time plot (docs/report.md): the
 # same data, seed and budget, one size changed. --hidden sets both networks' width.
-VARIANTS=(wool_twisted_h16 wool_twisted_h48 wool_twisted_c4 wool_twisted_c12)
+# wool_twisted_c7h25 has the shipped sizes: a control trained under the same machine load as the
+# others (a time-bound run's step count depends on the load).
+# wool_twisted_wide has the shipped sizes too, trained on directions down to 8° above the horizon
+# (dataset wool_twisted_wide, scripts/make-datasets.sh) instead of 18°.
+VARIANTS=(wool_twisted_h16 wool_twisted_h48 wool_twisted_c4 wool_twisted_c12 wool_twisted_c7h25 wool_twisted_wide)
 declare -A VARIANT_SIZE=([wool_twisted_h16]="--hidden 16" [wool_twisted_h48]="--hidden 48")
 declare -A CHANNELS=([wool_twisted_c4]=4 [wool_twisted_c12]=12)
 for v in "${VARIANTS[@]}"; do
   DATASET[$v]=wool_twisted; EXTRA[$v]="${VARIANT_SIZE[$v]:-}"; MINUTES[$v]=10; OUTDIR[$v]=materials/variants
 done
+DATASET[wool_twisted_wide]=wool_twisted_wide
 declare -A DESCRIPTION=(
   [cliff]="Layered cliff rock heightfield, trained from the reference renderer (full NeuMIP model)"
   [specular]="Smooth bumps of polished copper, trained with MSE + 0.1 L1 (full NeuMIP model)"
@@ -42,7 +47,9 @@ declare -A DESCRIPTION=(
   [wool_twisted_h16]="wool_twisted with 16-wide networks (report size variant)"
   [wool_twisted_h48]="wool_twisted with 48-wide networks (report size variant)"
   [wool_twisted_c4]="wool_twisted with 4 latent channels (report size variant)"
-  [wool_twisted_c12]="wool_twisted with 12 latent channels (report size variant)")
+  [wool_twisted_c12]="wool_twisted with 12 latent channels (report size variant)"
+  [wool_twisted_c7h25]="wool_twisted retrained with the shipped sizes beside the size variants (control)"
+  [wool_twisted_wide]="wool_twisted trained on directions down to 8 degrees above the horizon (report variant)")
 
 names=("$@")
 [ ${#names[@]} -gt 0 ] || names=(cliff specular wool wool_twisted wool_twisted_nooffset)
