@@ -124,6 +124,23 @@ TEST(Classic, ARidgeShadowsTheFloorOnTheSideAwayFromTheLight) {
     for (int i : {37, 40, 44}) EXPECT_NEAR(pixel(unshadowed, i, 5).r, lit, 1e-6f) << i;
 }
 
+TEST(Classic, GrazingAndHorizonDirectionsStayFiniteAndBounded) {
+    // ωo.z = 0 would send the march to infinity; parallaxCosine holds it at 0.05. Every pixel
+    // must stay finite, non-negative and at most what the brightest BRDF lobe here can give.
+    const ClassicMaterial m = makeMaps(32, 0.2f, [](int i, int j) {
+        return Texel{glm::vec3(0.9f), 0.5f + 0.5f * std::cos(0.7f * i) * std::sin(0.5f * j), 0.5f};
+    });
+    for (glm::vec2 wo : {glm::vec2(1.0f, 0.0f), glm::vec2(0.0f, -0.9995f), glm::vec2(0.7071f, 0.7071f)})
+        for (glm::vec2 wi : {glm::vec2(-1.0f, 0.0f), glm::vec2(0.0f, 0.0f), glm::vec2(0.5f, 0.8660f)}) {
+            const Image image = render(m, flatShot(wi, wo));
+            for (float v : image.pixels) {
+                ASSERT_TRUE(std::isfinite(v)) << wi.x << " " << wo.x;
+                ASSERT_GE(v, 0.0f);
+                ASSERT_LE(v, 50.0f);  // GGX α 0.5 with π f cosθ stays far below this
+            }
+        }
+}
+
 TEST(Classic, GeneralAndSpecialisedShadersGiveTheSameImage) {
     const ClassicMaterial m = makeMaps(32, 0.1f, [](int i, int j) {
         return Texel{glm::vec3(0.2f + 0.02f * (i % 7)), 0.5f + 0.5f * std::sin(0.4f * i + 0.3f * j), 0.3f};
