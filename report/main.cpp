@@ -22,6 +22,7 @@
 #include "gl/context.h"
 #include "imaging/metrics.h"
 #include "imaging/periodic_blur.h"
+#include "imaging/tonemap.h"
 #include "material/material.h"
 #include "reference/scene_render.h"
 #include "render/renderer.h"
@@ -249,6 +250,34 @@ int main(int argc, char** argv) {
             }
             std::fprintf(stderr, "error %s / %s: %.2f dB linear (%.0f s)\n", m.name.c_str(), v.name.c_str(), mean(v.views).psnrLinear,
                          secondsSince(runStart));
+        }
+
+        // Pictures: per source and chosen view, reference | NeuMIP | offset off | classic POM.
+        const std::vector<std::string> pictureViews{"tilt45_L45", "top_l0_L12"};
+        std::vector<std::string> pictures;
+        fs::create_directories(fs::path(outFolder) / "images");
+        for (auto& m : materials) {
+            if (!m->classic) continue;  // the panel's first material, the one trained from its source
+            for (const std::string& name : pictureViews) {
+                const auto at = std::find_if(views.begin(), views.end(), [&](const Shot& s) { return s.name == name; });
+                if (at == views.end()) continue;
+                const size_t k = at - views.begin();
+                std::vector<const Image*> row{&viewRef[m->panel][k]};
+                for (const char* variantName : {"NeuMIP", "offset off", "classic POM"})
+                    for (const Variant& v : variants)
+                        if (v.material == m.get() && v.name == variantName) row.push_back(&v.images[k]);
+                const int w = row.front()->width, h = row.front()->height;
+                Image mosaic(w * int(row.size()), h, 3);
+                for (size_t c = 0; c < row.size(); ++c) {
+                    const Image shown = toneMap(*row[c], at->exposure);
+                    for (int y = 0; y < h; ++y)
+                        for (int x = 0; x < w; ++x)
+                            for (int ch = 0; ch < 3; ++ch) mosaic.at(int(c) * w + x, y, ch) = shown.at(x, y, ch);
+                }
+                const std::string file = fmt::format("images/{}_{}.png", m->panel, name);
+                writeImage(fs::path(outFolder) / file, mosaic);
+                pictures.push_back(file);
+            }
         }
 
         // Half against float latents: the worst pixel and the worst image over views and levels.
@@ -513,6 +542,10 @@ int main(int argc, char** argv) {
             }
             md << "\n";
         }
+
+        md << "## Pictures\n\nEach: reference | NeuMIP | offset off | classic POM (tone-mapped at the view's exposure). `tilt45_L45` lies "
+              "inside the training directions, `top_l0_L12` (light 12° above the horizon) outside.\n\n";
+        for (const std::string& file : pictures) md << fmt::format("`{}`\n\n![{}]({})\n\n", file, file, file);
 
         // The per-view and per-level tables: the shipped materials' full model, offset off and the
         // classic baseline (the size variants are in the variant table and the plot).
