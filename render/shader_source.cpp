@@ -111,7 +111,8 @@ std::string sceneHeader(int resolution, int levels, float baseRadius, const Shot
     return h;
 }
 
-void addSurfacePass(ShaderSources& s, const std::string& header, const Shot& shot) {
+// The full-screen vertex stage of the material pass and, for mesh shots, the surface pass.
+void addPassStages(ShaderSources& s, const std::string& header, const Shot& shot) {
     s.vertex = "#version 330 core\n" + std::string(glsl::fullscreen_vert);
     if (shot.mode == ShotMode::Flat) return;
     s.surfaceVertex = "#version 330 core\n" + std::string(glsl::mesh_vert);
@@ -162,7 +163,7 @@ ShaderSources generateShaders(const Material& m, const Shot& shot, const ShaderO
 
     ShaderSources s;
     s.fragment = std::move(f);
-    addSurfacePass(s, h, shot);
+    addPassStages(s, h, shot);
     return s;
 }
 
@@ -175,7 +176,7 @@ ShaderSources generateClassicShaders(const ClassicMaterial& m, const Shot& shot,
     s.fragment = h + glsl::guards + glsl::frame + glsl::pyramid +
                  textureSetGlsl("uPyramid", (m.maps.channels + 3) / 4, "samplePyramid", "LATENT_TEXTURES") + glsl::brdf +
                  glsl::pass_inputs + glsl::classic_frag;
-    addSurfacePass(s, h, shot);
+    addPassStages(s, h, shot);
     return s;
 }
 

@@ -13,6 +13,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -64,6 +65,24 @@ double processCpuMs() {
     timespec t{};
     clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
     return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
+// max_disk_radius of the dataset a material was trained on (its training.dataset), if readable.
+std::optional<double> trainingDiskRadius(const Material& material) {
+    const nlohmann::json& t = material.training;
+    if (!t.is_object() || !t.contains("dataset") || !t["dataset"].is_string()) return std::nullopt;
+    std::ifstream in(fs::path(t["dataset"].get<std::string>()) / "dataset.json");
+    if (!in) return std::nullopt;
+    const nlohmann::json d = nlohmann::json::parse(in, nullptr, false);
+    if (!d.is_object() || !d.contains("max_disk_radius") || !d["max_disk_radius"].is_number()) return std::nullopt;
+    return d["max_disk_radius"].get<double>();
+}
+
+// Draws one frame and records its wall-clock and process CPU milliseconds.
+void timedDraw(Renderer& renderer, const Shot& shot, const ShaderOptions& options, std::vector<double>& wall, std::vector<double>& cpu) {
+    const double cpu0 = processCpuMs();
+    wall.push_back(renderer.draw(shot, options));
+    cpu.push_back(processCpuMs() - cpu0);
 }
 
 double median(std::vector<double> v) {
@@ -174,8 +193,10 @@ int main(int argc, char** argv) {
             }
             m->half = std::make_unique<Renderer>(*context);
             m->half->setMaterial(m->material, LatentPrecision::Half);
-            m->full = std::make_unique<Renderer>(*context);
-            m->full->setMaterial(m->material, LatentPrecision::Float);
+            if (!m->sizeVariant) {  // size variants are drawn with half-float latents only
+                m->full = std::make_unique<Renderer>(*context);
+                m->full->setMaterial(m->material, LatentPrecision::Float);
+            }
             materials.push_back(std::move(m));
         }
 
@@ -233,7 +254,7 @@ int main(int argc, char** argv) {
                 v.views.push_back(measureError(v.images.back(), viewRef[m.panel][k], s.exposure));
             }
             const int levels = m.material.pyramid.levelCount();
-            v.levels.assign(levels, {});
+            std::vector<std::vector<ErrorMeasures>> perLevel(levels);  // [level][pair]
             for (size_t p = 0; p < flats.size(); ++p) {
                 v.levelImages.emplace_back();
                 for (int l = 0; l < levels; ++l) {
@@ -242,12 +263,10 @@ int main(int argc, char** argv) {
                     s.offset = v.offset;
                     s.level = float(l);
                     v.levelImages.back().push_back(render(*v.renderer, s, v.options));
-                    const ErrorMeasures e = measureError(v.levelImages.back().back(), levelRef[m.panel][p][l], s.exposure);
-                    v.levels[l].psnrLinear += e.psnrLinear / flats.size();
-                    v.levels[l].psnrSrgb += e.psnrSrgb / flats.size();
-                    v.levels[l].ssim += e.ssim / flats.size();
+                    perLevel[l].push_back(measureError(v.levelImages.back().back(), levelRef[m.panel][p][l], s.exposure));
                 }
             }
+            for (const auto& pairs : perLevel) v.levels.push_back(mean(pairs));
             std::fprintf(stderr, "error %s / %s: %.2f dB linear (%.0f s)\n", m.name.c_str(), v.name.c_str(), mean(v.views).psnrLinear,
                          secondsSince(runStart));
         }
@@ -323,12 +342,7 @@ int main(int argc, char** argv) {
             for (int k = 0; k <= warmup; ++k) v->renderer->draw(s, timingOptions(*v));  // the first compiles
         }
         for (int k = 0; k < frames; ++k)
-            for (Variant* v : clocked) {
-                const Shot s = timingShot(*v);
-                const double cpu0 = processCpuMs();
-                v->wall.push_back(v->renderer->draw(s, timingOptions(*v)));
-                v->cpu.push_back(processCpuMs() - cpu0);
-            }
+            for (Variant* v : clocked) timedDraw(*v->renderer, timingShot(*v), timingOptions(*v), v->wall, v->cpu);
         const double floorMs = median(floor.wall), floorCpu = median(floor.cpu);
 
         // What specialisation saves, per scene: the general and the specialised shader of the first
@@ -375,12 +389,8 @@ int main(int argc, char** argv) {
                 for (int k = 0; k <= warmup; ++k) m.half->draw(sc.shot, general), m.half->draw(sc.shot, specialised);
             for (int k = 0; k < frames; ++k)
                 for (SpecialisationScene& sc : specialisation) {
-                    double cpu0 = processCpuMs();
-                    sc.generalMs.push_back(m.half->draw(sc.shot, general));
-                    sc.generalCpu.push_back(processCpuMs() - cpu0);
-                    cpu0 = processCpuMs();
-                    sc.specialisedMs.push_back(m.half->draw(sc.shot, specialised));
-                    sc.specialisedCpu.push_back(processCpuMs() - cpu0);
+                    timedDraw(*m.half, sc.shot, general, sc.generalMs, sc.generalCpu);
+                    timedDraw(*m.half, sc.shot, specialised, sc.specialisedMs, sc.specialisedCpu);
                 }
         }
         std::fprintf(stderr, "timing done (%.0f s)\n", secondsSince(runStart));
@@ -477,15 +487,15 @@ int main(int argc, char** argv) {
         // Inside and outside the directions the materials were trained on: the decoder extrapolates
         // outside, the classic baseline does not care.
         {
-            double radius = 0.95;  // the shipped datasets' max_disk_radius, read back where possible
-            std::string radiusFrom = "default of `neumip-reference dataset`";
-            const nlohmann::json& t = materials.front()->material.training;
-            if (t.is_object() && t.contains("dataset")) {
-                std::ifstream in(fs::path(t["dataset"].get<std::string>()) / "dataset.json");
-                if (in) {
-                    const nlohmann::json d = nlohmann::json::parse(in, nullptr, false);
-                    if (d.is_object() && d.contains("max_disk_radius")) radius = d["max_disk_radius"].get<double>(), radiusFrom = t["dataset"].get<std::string>();
-                }
+            // The first material's dataset stands for the shipped ones; 0.95 is neumip-reference's default.
+            const std::optional<double> firstRadius = trainingDiskRadius(materials.front()->material);
+            const double radius = firstRadius.value_or(0.95);
+            const std::string radiusFrom = firstRadius ? materials.front()->material.training["dataset"].get<std::string>()
+                                                       : "the default of `neumip-reference dataset`";
+            std::string otherRanges;
+            for (const auto& m : materials) {
+                const std::optional<double> r = trainingDiskRadius(m->material);
+                if (r && std::abs(*r - radius) > 1e-9) otherRanges += fmt::format(" `{}` was trained on |xy| ≤ {:g}.", m->name, *r);
             }
             auto diskRadius = [](glm::vec3 d) {  // |xy| in the plane's local frame (its normal is +y)
                 d = glm::normalize(d);
@@ -501,21 +511,16 @@ int main(int argc, char** argv) {
             md << "## Inside and outside the training directions\n\n"
                << fmt::format("Mean linear PSNR (dB) over the views whose ωi and ωo both lie inside the shipped datasets' direction disk "
                               "(|xy| ≤ {:g}, i.e. at least {:.0f}° above the horizon; from {}) and over the others ({}), where a decoder "
-                              "trained on that disk extrapolates. `wool_twisted_wide` was trained on |xy| ≤ 0.99.\n\n",
-                              radius, std::asin(std::sqrt(1.0 - radius * radius)) * 180.0 / M_PI, radiusFrom, outsideNames)
+                              "trained on that disk extrapolates.{}\n\n",
+                              radius, std::asin(std::sqrt(1.0 - radius * radius)) * 180.0 / M_PI, radiusFrom, outsideNames, otherRanges)
                << "| material | variant | inside: linear | inside: sRGB | outside: linear | outside: sRGB |\n|---|---|---:|---:|---:|---:|\n";
             for (const Variant& v : variants) {
                 if (v.name == "float latents" || v.name == "general shader") continue;  // same images as NeuMIP
-                ErrorMeasures in, out;
-                int nIn = 0, nOut = 0;
-                for (size_t k = 0; k < views.size(); ++k) {
-                    ErrorMeasures& e = inside[k] ? in : out;
-                    e.psnrLinear += v.views[k].psnrLinear;
-                    e.psnrSrgb += v.views[k].psnrSrgb;
-                    ++(inside[k] ? nIn : nOut);
-                }
-                md << fmt::format("| {} | {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} |\n", v.material->name, v.name, in.psnrLinear / std::max(nIn, 1),
-                                  in.psnrSrgb / std::max(nIn, 1), out.psnrLinear / std::max(nOut, 1), out.psnrSrgb / std::max(nOut, 1));
+                std::vector<ErrorMeasures> in, out;
+                for (size_t k = 0; k < views.size(); ++k) (inside[k] ? in : out).push_back(v.views[k]);
+                const ErrorMeasures a = mean(in), b = mean(out);
+                md << fmt::format("| {} | {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} |\n", v.material->name, v.name, a.psnrLinear, a.psnrSrgb,
+                                  b.psnrLinear, b.psnrSrgb);
             }
             md << "\n";
         }
