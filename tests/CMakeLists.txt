@@ -1,18 +1,13 @@
 include(GoogleTest)
 # Each area keeps its tests in its own subfolder.
-foreach(area imaging material model scene render stability report)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
-    add_subdirectory(${area})
-  endif()
+foreach(area material model scene render stability report viewer)
+  add_subdirectory(${area})
 endforeach()
-if(NEUMIP_BUILD_REFERENCE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/reference/CMakeLists.txt)
+if(NEUMIP_BUILD_REFERENCE)
   add_subdirectory(reference)
 endif()
-if(NEUMIP_BUILD_TRAINER AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/train/CMakeLists.txt)
+if(NEUMIP_BUILD_TRAINER)
   add_subdirectory(train)
-endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/CMakeLists.txt)
-  add_subdirectory(viewer)
 endif()
 
 # Golden renders are bit-identical across runs, llvmpipe thread counts and OSMesa vs EGL.

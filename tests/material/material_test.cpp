@@ -4,12 +4,14 @@
 #include <filesystem>
 #include <fstream>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "imaging/image.h"
 #include "material/material.h"
 #include "material/test_material.h"
+#include "material/texture_io.h"
 
 namespace neumip {
 namespace {
@@ -122,7 +124,8 @@ TEST(MaterialErrors, FieldsThatDoNotFit) {
         {"format", [](json& j) { j["format"] = "something-else"; }, "format"},
         {"missing-decoder", [](json& j) { j.erase("decoder"); }, "decoder"},
         {"unknown-head", [](json& j) { j["decoder"]["head"] = "rgb_exp"; }, "decoder.head"},
-        {"nan-weight", [](json& j) { j["decoder"]["network"][1]["weight"][2][3] = "NaN"; }, "decoder.network[1].weight[2][3]"},
+        // JSON has no NaN: a string where a number belongs is refused by the reader.
+        {"string-weight", [](json& j) { j["decoder"]["network"][1]["weight"][2][3] = "NaN"; }, "decoder.network[1].weight[2][3]"},
         {"short-row", [](json& j) { j["decoder"]["network"][0]["weight"][1].erase(0); }, "decoder.network[0].weight[1]"},
         {"bias-size", [](json& j) { j["decoder"]["network"][2]["bias"].erase(0); }, "decoder.network[2].bias"},
         {"layer-chain", [](json& j) { for (json& row : j["decoder"]["network"][2]["weight"]) row.erase(0); }, "decoder.network[2].weight"},
@@ -145,13 +148,99 @@ TEST(MaterialErrors, FieldsThatDoNotFit) {
     }
 }
 
-TEST(MaterialErrors, NanTexel) {
-    Material m = makeTestMaterial({.resolution = 8, .levels = 2, .offset = false});
-    m.pyramid.levels[1].texels[5] = std::nanf("");
-    const fs::path dir = scratch("nan-texel");
-    // saveMaterial validates the networks, not texels: write, then the loader must refuse it.
-    saveMaterial(m, dir, false);
-    expectLoadError(dir, "pyramid.exr", "NaN");
+// A finite double beyond float range becomes +-infinity as a float: the JSON reader passes it,
+// and the finite checks of the networks (validateMaterial, run by loadMaterial) must refuse it.
+TEST(MaterialErrors, WeightsThatOverflowFloat) {
+    struct Case {
+        const char* name;
+        void (*edit)(json&);
+        const char* field;
+    };
+    const Case cases[] = {
+        {"decoder-weight", [](json& j) { j["decoder"]["network"][1]["weight"][2][3] = 1e300; }, "decoder.network[1].weight"},
+        {"offset-bias", [](json& j) { j["offset"]["network"][0]["bias"][0] = -1e300; }, "offset.network[0].bias"},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.name);
+        const fs::path dir = savedTestMaterial(std::string("overflow-") + c.name);
+        json j = readJson(dir / "material.json");
+        c.edit(j);
+        writeJson(dir / "material.json", j);
+        expectLoadError(dir, "material.json", c.field);
+        expectLoadError(dir, "material.json", "NaN or infinity");  // the finite check, not the JSON reader
+    }
+}
+
+// validateMaterial (called by saveMaterial and loadMaterial) on a real NaN or infinity in memory.
+void expectInvalid(const Material& m, const std::string& field) {
+    try {
+        validateMaterial(m, "in-memory");
+        FAIL() << "validateMaterial should have refused " << field;
+    } catch (const MaterialError& e) {
+        const std::string message = e.what();
+        EXPECT_NE(message.find("in-memory"), std::string::npos) << message;
+        EXPECT_NE(message.find(field), std::string::npos) << message;
+        EXPECT_NE(message.find("NaN or infinity"), std::string::npos) << message;
+    }
+    EXPECT_THROW(saveMaterial(m, scratch("refused-" + std::to_string(std::hash<std::string>{}(field))), false), MaterialError);
+}
+
+TEST(MaterialErrors, NonFiniteWeightsInMemory) {
+    const Material good = makeTestMaterial({.resolution = 8, .levels = 2});
+    EXPECT_NO_THROW(validateMaterial(good, "in-memory"));
+    struct Case {
+        const char* field;
+        void (*edit)(Material&);
+    };
+    const Case cases[] = {
+        {"decoder.network[1].weight", [](Material& m) { m.decoder.layers[1].weight[7] = std::nanf(""); }},
+        {"decoder.network[0].bias", [](Material& m) { m.decoder.layers[0].bias[2] = INFINITY; }},
+        {"decoder.network[2].weight", [](Material& m) { m.decoder.layers[2].weight[0] = -INFINITY; }},
+        {"offset.network[1].weight", [](Material& m) { m.offset->network.layers[1].weight[3] = INFINITY; }},
+        {"offset.network[0].bias", [](Material& m) { m.offset->network.layers[0].bias[1] = std::nanf(""); }},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.field);
+        Material m = good;
+        c.edit(m);
+        expectInvalid(m, c.field);
+    }
+}
+
+// A NaN or infinity in a latent texture, written into the EXR by saveMaterial (OpenImageIO), must
+// be refused by loadMaterial with the file, the level and the texel.
+TEST(MaterialErrors, NonFiniteTexelsInExr) {
+    struct Case {
+        const char* name;
+        bool half;
+        bool offsetTexture;
+        int level;
+        size_t index;  // into the level's texels
+        float value;
+    };
+    const Case cases[] = {
+        {"pyramid-nan-float", false, false, 1, 5, std::nanf("")},
+        {"pyramid-nan-half", true, false, 1, 5, std::nanf("")},
+        {"pyramid-inf-float", false, false, 0, 17, INFINITY},
+        {"pyramid-inf-half", true, false, 0, 17, -INFINITY},
+        {"offset-inf-float", false, true, 0, 3, INFINITY},
+        {"offset-nan-half", true, true, 0, 3, std::nanf("")},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.name);
+        Material m = makeTestMaterial({.resolution = 8, .levels = 2});
+        LatentPyramid& p = c.offsetTexture ? m.offset->texture : m.pyramid;
+        p.levels[c.level].texels[c.index] = c.value;
+        const fs::path dir = scratch(std::string("texel-") + c.name);
+        saveMaterial(m, dir, c.half);  // validates the networks only: the texel reaches the file
+        const std::vector<Texture> file = readMipmappedExr(dir / (c.offsetTexture ? "offset.exr" : "pyramid.exr"));
+        ASSERT_GT(file.size(), size_t(c.level));
+        bool written = false;
+        for (float v : file[c.level].texels) written = written || !std::isfinite(v);
+        ASSERT_TRUE(written) << "the EXR holds no NaN or infinity";
+        const std::string where = fmt::format("MIP level {} texel {} channel {}", c.level, c.index / p.channels, c.index % p.channels);
+        expectLoadError(dir, c.offsetTexture ? "offset.exr" : "pyramid.exr", where);
+    }
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "gl_fixture.h"
+#include "image_checks.h"
 #include "material/classic_material.h"
 #include "render/renderer.h"
 
@@ -153,12 +154,11 @@ TEST(Classic, GeneralAndSpecialisedShadersGiveTheSameImage) {
         const Image general = render(m, shot, {.specialise = false});
         const Image specialised = render(m, shot, {.specialise = true, .foldSceneConstants = true});
         ASSERT_EQ(general.pixels.size(), specialised.pixels.size());
-        float worst = 0.0f, sum = 0.0f;
-        for (size_t k = 0; k < general.pixels.size(); ++k) {
-            worst = std::max(worst, std::abs(general.pixels[k] - specialised.pixels[k]));
-            sum += general.pixels[k];
-        }
-        EXPECT_GT(sum, 0.0f);  // something was drawn
+        float worst = 0.0f;
+        for (size_t k = 0; k < general.pixels.size(); ++k) worst = std::max(worst, std::abs(general.pixels[k] - specialised.pixels[k]));
+        // Two black or two flat images would be equal as well.
+        EXPECT_TRUE(testing::showsContent(general));
+        EXPECT_TRUE(testing::showsContent(specialised));
         // Folding the plane's frame and the light reorders float operations; a march step that
         // flips on a last-bit difference would show as a much larger change than this.
         EXPECT_LT(worst, 1e-4f);

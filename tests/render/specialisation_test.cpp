@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "gl_fixture.h"
+#include "image_checks.h"
 #include "render/renderer.h"
 #include "scene/scene.h"
 
@@ -28,6 +29,9 @@ TEST(Specialisation, GeneralAndSpecialisedShadersGiveTheSameImage) {
             renderer.draw(shot, {.specialise = true, .foldSceneConstants = true});
             const Image specialised = renderer.readback();
             ASSERT_EQ(general.pixels.size(), specialised.pixels.size());
+            // Two black or two flat images would be equal as well.
+            EXPECT_TRUE(testing::showsContent(general));
+            EXPECT_TRUE(testing::showsContent(specialised));
             // Same formulas and weights; folding constants reorders a few float operations, so
             // values may differ in the last bits only: 1e-5 relative is ~100 ulps.
             float worst = 0.0f;

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "../render/gl_fixture.h"
+#include "../render/image_checks.h"
 #include "model/evaluate.h"
 #include "model/frame.h"
 #include "model/guards.h"
@@ -20,7 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const float kMaxRadiancePerIrradiance = (std::exp(kMaxLogRadiance) - 1.0f) * 1.1f;
+const float kMaxRadiancePerIrradiance = (std::exp(layout::kMaxLogRadiance) - 1.0f) * 1.1f;
 // GLSL only promises exp to within 3 + 2|x| ulp (GLSL 4.50 §4.7.1): 43 ulp ≈ 2.6e-6 relative
 // at x = 20, so GL pixels sitting on the bound may exceed the C++ value by that much.
 constexpr float kGlExpSlack = 1.0f + 1e-5f;
@@ -52,7 +53,12 @@ std::vector<Case> materials() {
     return cases;
 }
 
-void expectBounded(const Image& image, float irradiance, const std::string& what) {
+// What a render must show besides staying bounded: a lit, non-constant image where the light and
+// the camera see the surface, anything (black included) where they may not.
+enum class Content { Shown, MayBeBlack };
+
+void expectBounded(const Image& image, float irradiance, const std::string& what, Content content = Content::Shown) {
+    if (content == Content::Shown) EXPECT_TRUE(testing::showsContent(image)) << what;
     size_t bad = 0;
     float worst = 0.0f;
     for (size_t p = 0; p < size_t(image.width) * image.height; ++p)
@@ -121,7 +127,9 @@ TEST_P(Stability, GrazingViewsAndLightsOnThePlane) {
             s.camera.position = {0.0f, height, 2.5f};
             s.camera.target = {0.0f, 0.0f, 0.0f};
             s.light.direction = light;
-            expectBounded(render(s), 1.0f, "camera height " + std::to_string(height));
+            // Below or on the horizon the surface is black; the lowest camera sees the plane edge-on.
+            const bool seen = light.y >= 0.2f && height >= 0.05f;
+            expectBounded(render(s), 1.0f, "camera height " + std::to_string(height), seen ? Content::Shown : Content::MayBeBlack);
         }
     }
 }
@@ -144,6 +152,7 @@ TEST_P(Stability, LargeUvOffsetsKeepFullPrecision) {
     far.uvOffset = {1e4 + 0.25, -1e4 + 0.5};
     const Image a = render(near), b = render(far);
     EXPECT_EQ(a.pixels, b.pixels) << "a shift by whole periods must not change the image";
+    EXPECT_TRUE(testing::showsContent(a)) << "two blank images would be equal as well";
     expectBounded(b, 1.0f, "uv_offset 1e4");
 }
 
@@ -213,7 +222,7 @@ TEST(Guards, TangentFrameIsOrthonormalEvenForDegenerateTangents) {
 
 TEST(Guards, BoundedExpAndOffsetCosine) {
     EXPECT_TRUE(std::isfinite(boundedExp(1e30f)));
-    EXPECT_EQ(boundedExp(1e30f), std::exp(kMaxLogRadiance));
+    EXPECT_EQ(boundedExp(1e30f), std::exp(layout::kMaxLogRadiance));
     EXPECT_EQ(boundedExp(1.0f), std::exp(1.0f));
     EXPECT_EQ(offsetCosine(0.0f, 0.6f), 0.6f);
     EXPECT_EQ(offsetCosine(0.9f, 0.6f), 0.9f);

@@ -15,6 +15,7 @@
 #include "imaging/image.h"
 #include "imaging/metrics.h"
 #include "material/test_material.h"
+#include "../render/image_checks.h"
 
 namespace fs = std::filesystem;
 using namespace neumip;
@@ -117,6 +118,7 @@ TEST_P(ViewerEqualsCapture, OfTheSameScene) {
     double sum = 0;
     for (float v : capture.pixels) sum += v;
     EXPECT_GT(sum / double(capture.pixels.size()), 0.05);
+    EXPECT_TRUE(neumip::testing::showsContent(capture));
 
     // The scene file saved with the screenshot reproduces it with neumip-capture.
     ASSERT_TRUE(fs::exists(dir / "view.json"));
@@ -143,6 +145,7 @@ TEST_F(ViewerScreenshot, PanelDrawsOverTheRenderOnly) {
     ASSERT_EQ(run(std::string(NEUMIP_CAPTURE_EXE) + " " + (dir / "scene.json").string(), dir / "capture.log"), 0);
     const Image capture = readImage(dir / "capture.png");
     EXPECT_LE(maxAbsDifference(readImage(dir / "view.png"), capture), kOneCodeValue);
+    EXPECT_TRUE(neumip::testing::showsContent(capture)) << "two blank images would be equal as well";
     EXPECT_GT(maxAbsDifference(readImage(dir / "window.png"), capture), 0.25);
     // The viewer prints its timings: the first frame and the GL timer query medians.
     const std::string log = readText(dir / "view.log");
