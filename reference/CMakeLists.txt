@@ -13,6 +13,7 @@ add_library(neumip_reference_lib STATIC
   transport.cpp
   footprint_image.cpp
   progress.cpp
+  sampler.cpp
   dataset.cpp
   benchmark.cpp
   scene_render.cpp)

@@ -17,7 +17,7 @@ void runBenchmark(const BenchmarkOptions& o) {
     const PeriodicScene scene(source, o.threads);
     const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - loadStart).count();
     // The same direction distribution as a dataset, so the cost per image is representative.
-    const auto pairs = datasetDirections(o.seed, o.images, 0, 0.95);
+    const auto pairs = datasetDirections(o.seed, o.images, 0, kDefaultMaxDiskRadius);
     uint64_t rays = 0;
     const auto start = std::chrono::steady_clock::now();
     for (int k = 0; k < o.images; ++k) {
@@ -26,6 +26,7 @@ void runBenchmark(const BenchmarkOptions& o) {
         s.spp = o.spp;
         s.bounces = o.bounces;
         s.threads = o.threads;
+        s.sampler = o.sampler;
         s.key = hashKey(o.seed, 3, uint64_t(k));
         renderFootprintImage(scene, source, pairs[k].wi, pairs[k].wo, s, [&](uint64_t r) {
             static std::mutex m;
@@ -48,6 +49,7 @@ void runBenchmark(const BenchmarkOptions& o) {
     s.spp = o.spp;
     s.bounces = o.bounces;
     s.threads = o.threads;
+    s.sampler = o.sampler;
     s.key = hashKey(o.seed, 3, 0);
     const Image a = renderFootprintImage(scene, source, pairs[0].wi, pairs[0].wo, s);
     s.key = hashKey(o.seed, 4, 0);
@@ -59,6 +61,50 @@ void runBenchmark(const BenchmarkOptions& o) {
     }
     const double noise = std::sqrt(squares / a.pixels.size() / 2.0), mean = sum / a.pixels.size();
     std::printf("noise of one image (first pair): rms %.4f, mean %.4f, relative %.1f %%\n", noise, mean, 100.0 * noise / mean);
+}
+
+void runVariance(const VarianceOptions& o) {
+    std::printf("| source | spp | independent | sobol | variance ratio |\n|---|---|---|---|---|\n");
+    for (const auto& path : o.sources) {
+        const MaterialSource source = loadSource(path);
+        const PeriodicScene scene(source, o.threads);
+        const auto pairs = datasetDirections(o.seed, o.pairs, 0, kDefaultMaxDiskRadius);
+        FootprintSettings s;
+        s.resolution = o.resolution;
+        s.bounces = o.bounces;
+        s.threads = o.threads;
+        std::vector<Image> converged;
+        double sum = 0.0;
+        size_t count = 0;
+        for (int p = 0; p < o.pairs; ++p) {
+            s.spp = o.referenceSpp;
+            s.sampler = SamplerKind::Sobol;
+            s.key = hashKey(o.seed, 0x7e7e, uint64_t(p));
+            converged.push_back(renderFootprintImage(scene, source, pairs[p].wi, pairs[p].wo, s));
+            for (float v : converged.back().pixels) sum += v;
+            count += converged.back().pixels.size();
+        }
+        const double mean = sum / double(count);
+        for (int spp : o.spp) {
+            double error[2] = {0.0, 0.0};
+            for (int kind = 0; kind < 2; ++kind)
+                for (int p = 0; p < o.pairs; ++p) {
+                    s.spp = spp;
+                    s.sampler = kind == 0 ? SamplerKind::Independent : SamplerKind::Sobol;
+                    s.key = hashKey(o.seed, 3, uint64_t(p));
+                    const Image image = renderFootprintImage(scene, source, pairs[p].wi, pairs[p].wo, s);
+                    for (size_t k = 0; k < image.pixels.size(); ++k) {
+                        const double d = double(image.pixels[k]) - converged[p].pixels[k];
+                        error[kind] += d * d;
+                    }
+                }
+            const double independent = std::sqrt(error[0] / double(count)) / mean;
+            const double sobol = std::sqrt(error[1] / double(count)) / mean;
+            std::printf("| %s | %d | %.2f %% | %.2f %% | %.1f |\n", source.name.c_str(), spp, 100.0 * independent, 100.0 * sobol,
+                        (independent * independent) / (sobol * sobol));
+            std::fflush(stdout);
+        }
+    }
 }
 
 }  // namespace neumip::reference

@@ -3,7 +3,9 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <stdexcept>
 
+#include <OpenImageIO/imageio.h>
 #include <nlohmann/json.hpp>
 
 #include "imaging/image.h"
@@ -14,9 +16,124 @@
 namespace neumip::reference {
 namespace {
 
-// Stream ids: the training and validation directions and the images' samples never share a
-// generator, so adding validation pairs does not change the training pairs.
-constexpr uint64_t kTrainDirections = 1, kValidationDirections = 2, kImageSamples = 3;
+// Stream ids: the training and validation directions, the images' samples and the queries
+// never share a generator, so adding validation pairs does not change the training pairs.
+constexpr uint64_t kTrainDirections = 1, kValidationDirections = 2, kImageSamples = 3, kQueryDirections = 5,
+                   kQuerySamples = 6;
+
+// The 11 channels of a query file, in their binding order (docs/dataset-format.md).
+const std::vector<std::string> kQueryChannels = {"u", "v", "wix", "wiy", "wiz", "wox", "woy", "woz", "M.R", "M.G", "M.B"};
+
+void writeQueryImage(const std::filesystem::path& file, const Image& image) {
+    auto out = OIIO::ImageOutput::create(file.string());
+    if (!out) throw std::runtime_error(file.string() + ": no EXR writer: " + OIIO::geterror());
+    OIIO::ImageSpec spec(image.width, image.height, image.channels, OIIO::TypeDesc::FLOAT);
+    spec.channelnames = kQueryChannels;
+    spec.attribute("compression", "zip");
+    spec.attribute("DateTime", "");
+    if (!out->open(file.string(), spec) || !out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data()) || !out->close())
+        throw std::runtime_error(file.string() + ": cannot write: " + out->geterror());
+}
+
+nlohmann::json commonIndex(const DatasetOptions& o, const MaterialSource& source) {
+    nlohmann::json index;
+    index["format"] = "neumip-dataset";
+    index["version"] = o.kind == DatasetKind::Queries ? 2 : 1;
+    if (o.kind == DatasetKind::Queries) index["kind"] = "queries";
+    index["source"] = o.source.generic_string();
+    index["name"] = source.name;
+    index["resolution"] = o.resolution;
+    index["base_radius"] = o.baseRadius;
+    index["spp"] = o.spp;
+    index["bounces"] = o.bounces;
+    index["seed"] = o.seed;
+    index["sampler"] = samplerName(o.sampler);
+    index["directions"] = "uniform-projected-disk";
+    index["max_disk_radius"] = o.maxDiskRadius;
+    index["height_scale"] = source.depth;
+    return index;
+}
+
+// Renders the dataset into `dir`.
+DatasetReport writeDataset(const DatasetOptions& o, const std::filesystem::path& dir) {
+    const bool queries = o.kind == DatasetKind::Queries;
+    if (queries && (o.levels < 1 || (o.resolution >> (o.levels - 1)) < 1))
+        throw std::runtime_error("--levels " + std::to_string(o.levels) + ": resolution " + std::to_string(o.resolution) +
+                                 " has fewer levels");
+    const MaterialSource source = loadSource(o.source);
+    const PeriodicScene scene(source, o.threads);
+    // Queries: only the held-out pairs are images, keyed as in an image dataset of o.pairs
+    // training pairs (same seed, same images).
+    std::vector<DirectionPair> directions = datasetDirections(o.seed, o.pairs, o.validation, o.maxDiskRadius);
+    const int firstImage = queries ? o.pairs : 0;
+    std::filesystem::create_directories(dir / "images");
+
+    nlohmann::json index = commonIndex(o, source);
+    uint64_t work = uint64_t(directions.size() - firstImage) * o.resolution;
+    if (queries) {
+        index["levels"] = o.levels;
+        index["buffers"] = o.buffers;
+        index["queries"] = nlohmann::json::array();
+        for (int s = 0; s < o.levels; ++s) work += uint64_t(o.buffers) * (o.resolution >> s);
+    }
+    index["pairs"] = nlohmann::json::array();
+    Progress progress("dataset " + source.name, work, o.progress);
+    auto advance = [&](uint64_t rays) { progress.advance(1, rays); };
+
+    if (queries) {
+        std::filesystem::create_directories(dir / "queries");
+        for (int level = 0; level < o.levels; ++level) {
+            const int n = o.resolution >> level;
+            Image image(n, o.buffers * n, int(kQueryChannels.size()));
+            forEachRow(
+                o.buffers * n, o.threads,
+                [&](int row, RayCounter& counter) {
+                    const int k = row / n, r = row % n;
+                    const uint64_t samples = hashKey(o.seed, kQuerySamples, uint64_t(level), uint64_t(k));
+                    for (int i = 0; i < n; ++i) {
+                        const Query q = datasetQuery(o.seed, level, k, i, r, n, o.maxDiskRadius);
+                        const glm::dvec3 m = estimateFootprint(scene, source, q.u, o.baseRadius / n, q.wo,
+                                                               PatchLight::directional(q.wi), o.spp, o.bounces, o.sampler,
+                                                               hashKey(samples, uint64_t(i), uint64_t(r)), counter);
+                        const float values[11] = {float(q.u.x), float(q.u.y), q.wi.x, q.wi.y, q.wi.z, q.wo.x, q.wo.y, q.wo.z,
+                                                  float(m.x),   float(m.y),   float(m.z)};
+                        for (int c = 0; c < 11; ++c) image.at(i, row, c) = values[c];
+                    }
+                },
+                advance);
+            const std::string name = "queries/level" + std::to_string(level) + ".exr";
+            writeQueryImage(dir / name, image);
+            if (o.fileWritten) o.fileWritten(dir / name);
+            index["queries"].push_back({{"file", name}, {"level", level}, {"resolution", n}});
+        }
+    }
+
+    for (size_t k = size_t(firstImage); k < directions.size(); ++k) {
+        const DirectionPair& p = directions[k];
+        FootprintSettings s;
+        s.resolution = o.resolution;
+        s.sigma = o.baseRadius;
+        s.spp = o.spp;
+        s.bounces = o.bounces;
+        s.threads = o.threads;
+        s.sampler = o.sampler;
+        s.key = hashKey(o.seed, kImageSamples, k);
+        const Image image = renderFootprintImage(scene, source, p.wi, p.wo, s, advance);
+        char name[32];
+        std::snprintf(name, sizeof name, "images/%04zu.exr", k - firstImage);
+        writeImage(dir / name, image);
+        if (o.fileWritten) o.fileWritten(dir / name);
+        index["pairs"].push_back({{"image", name},
+                                  {"wi", {p.wi.x, p.wi.y, p.wi.z}},
+                                  {"wo", {p.wo.x, p.wo.y, p.wo.z}},
+                                  {"split", p.validation ? "validation" : "train"}});
+    }
+    progress.finish();
+    std::ofstream out(dir / "dataset.json");
+    out << index.dump(2) << "\n";
+    if (!out) throw std::runtime_error((dir / "dataset.json").string() + ": cannot write");
+    return {progress.seconds(), progress.rays()};
+}
 
 }  // namespace
 
@@ -44,49 +161,34 @@ std::vector<DirectionPair> datasetDirections(uint64_t seed, int pairs, int valid
     return out;
 }
 
+Query datasetQuery(uint64_t seed, int level, int buffer, int i, int r, int n, double radius) {
+    Random random(hashKey(hashKey(seed, kQueryDirections, uint64_t(level), uint64_t(buffer)), uint64_t(i), uint64_t(r)));
+    Query q;
+    const double xi0 = random.uniformDouble(), xi1 = random.uniformDouble();
+    q.u = {(i + xi0) / n, 1.0 - (r + xi1) / n};
+    const double a = random.uniformDouble(), b = random.uniformDouble();
+    const double c = random.uniformDouble(), d = random.uniformDouble();
+    q.wi = sampleProjectedDisk(a, b, radius);
+    q.wo = sampleProjectedDisk(c, d, radius);
+    return q;
+}
+
 DatasetReport makeDataset(const DatasetOptions& o) {
-    const MaterialSource source = loadSource(o.source);
-    const PeriodicScene scene(source, o.threads);
-    const std::vector<DirectionPair> directions = datasetDirections(o.seed, o.pairs, o.validation, o.maxDiskRadius);
-    std::filesystem::create_directories(o.out / "images");
-
-    nlohmann::json index;
-    index["format"] = "neumip-dataset";
-    index["version"] = 1;
-    index["source"] = o.source.generic_string();
-    index["name"] = source.name;
-    index["resolution"] = o.resolution;
-    index["base_radius"] = o.baseRadius;
-    index["spp"] = o.spp;
-    index["bounces"] = o.bounces;
-    index["seed"] = o.seed;
-    index["directions"] = "uniform-projected-disk";
-    index["max_disk_radius"] = o.maxDiskRadius;
-    index["height_scale"] = source.depth;
-    index["pairs"] = nlohmann::json::array();
-
-    Progress progress("dataset " + source.name, uint64_t(directions.size()) * o.resolution, o.progress);
-    for (size_t k = 0; k < directions.size(); ++k) {
-        const DirectionPair& p = directions[k];
-        FootprintSettings s;
-        s.resolution = o.resolution;
-        s.sigma = o.baseRadius;
-        s.spp = o.spp;
-        s.bounces = o.bounces;
-        s.threads = o.threads;
-        s.key = hashKey(o.seed, kImageSamples, k);
-        const Image image = renderFootprintImage(scene, source, p.wi, p.wo, s, [&](uint64_t rays) { progress.advance(1, rays); });
-        char name[32];
-        std::snprintf(name, sizeof name, "images/%04zu.exr", k);
-        writeImage(o.out / name, image);
-        index["pairs"].push_back({{"image", name},
-                                  {"wi", {p.wi.x, p.wi.y, p.wi.z}},
-                                  {"wo", {p.wo.x, p.wo.y, p.wo.z}},
-                                  {"split", p.validation ? "validation" : "train"}});
+    namespace fs = std::filesystem;
+    const fs::path target = o.out.has_filename() ? o.out : o.out.parent_path();  // "dir/" names dir
+    const fs::path partial = target.string() + ".partial";
+    fs::remove_all(partial);
+    DatasetReport report;
+    try {
+        report = writeDataset(o, partial);
+    } catch (...) {
+        std::error_code ignored;
+        fs::remove_all(partial, ignored);
+        throw;
     }
-    progress.finish();
-    std::ofstream(o.out / "dataset.json") << index.dump(2) << "\n";
-    return {progress.seconds(), progress.rays()};
+    fs::remove_all(target);
+    fs::rename(partial, target);
+    return report;
 }
 
 }  // namespace neumip::reference

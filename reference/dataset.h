@@ -1,29 +1,45 @@
 #pragma once
-// `neumip-reference dataset`: direction pairs (ωi, ωo) drawn uniformly on the projected disk
-// |xy| <= max_disk_radius, one σ0 image of one period per pair, and the JSON index of
-// docs/dataset-format.md. Training and validation pairs come from separate seeded streams.
+// `neumip-reference dataset`: the two kinds of docs/dataset-format.md. Images: direction pairs
+// (ωi, ωo) drawn uniformly on the projected disk |xy| <= max_disk_radius, one σ0 image of one
+// period per pair. Queries: per level s (N = R >> s texels), K buffers of N x N queries, each
+// with its own directions and sub-texel position, footprint σ0 texels of level s, plus
+// held-out pairs as images. Training and validation pairs come from separate seeded streams.
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 
+#include "reference/sampler.h"
+
 namespace neumip::reference {
+
+enum class DatasetKind { Images, Queries };
+
+inline constexpr double kDefaultMaxDiskRadius = 0.995;  // |xy|² <= 0.99, the authors' disk
 
 struct DatasetOptions {
     std::filesystem::path source;   // as given (recorded verbatim in dataset.json)
-    std::filesystem::path out;
+    std::filesystem::path out;      // written as `out`.partial, renamed to `out` when complete
+    DatasetKind kind = DatasetKind::Images;
     int resolution = 256;
-    int pairs = 200;                // training pairs
+    int pairs = 200;                // training pairs (images); the queries kind draws none, but
+                                    // keys its held-out images as an image dataset of this many
     int validation = 40;            // held-out pairs
+    int buffers = 128;              // queries: K buffers per level
+    int levels = 8;                 // queries: L levels
     int spp = 16;
     int bounces = 1;
     uint64_t seed = 1;
     int threads = 1;
     double baseRadius = 0.5;        // σ0, texels
-    double maxDiskRadius = 0.95;
+    double maxDiskRadius = kDefaultMaxDiskRadius;
+    SamplerKind sampler = SamplerKind::Sobol;
     bool progress = true;
+    // Called after each file is written (tests make a run fail part way with it).
+    std::function<void(const std::filesystem::path&)> fileWritten;
 };
 
 struct DirectionPair {
@@ -40,6 +56,16 @@ struct DatasetReport {
     double seconds = 0.0;
     uint64_t rays = 0;
 };
+// Renders into `out`.partial (removed first if present) and renames it to `out` (replacing an
+// old one) when complete; on failure the partial folder is removed and `out` is left as it was.
 DatasetReport makeDataset(const DatasetOptions& options);
+
+// The query of pixel (i, r) of buffer k of level s (N texels per period): sub-texel position
+// and directions from the stream keyed by (seed, level, buffer, pixel).
+struct Query {
+    glm::dvec2 u;
+    glm::vec3 wi, wo;
+};
+Query datasetQuery(uint64_t seed, int level, int buffer, int i, int r, int n, double radius);
 
 }  // namespace neumip::reference

@@ -18,6 +18,7 @@ struct FootprintSettings {
     int bounces = 1;
     int threads = 1;
     uint64_t key = 0;     // seeds the image's samples; pixel (i, r) uses hashKey(key, i, r)
+    SamplerKind sampler = SamplerKind::Sobol;
     // u offset in periods added to every pixel centre (0 for datasets; tests shift by a period)
     glm::dvec2 shift{0.0};
 };
@@ -27,7 +28,23 @@ Image renderFootprintImage(const PeriodicScene& scene, const MaterialSource& sou
                            const glm::vec3& wo, const FootprintSettings& settings,
                            const std::function<void(uint64_t)>& rowDone = {});
 
-// Standard normal pair by Box-Muller from two uniforms in [0, 1).
-glm::vec2 gaussianPair(Random& random);
+// M at one footprint: the mean of `spp` paths whose origins are u + sigmaPeriods · g on z = 0,
+// g ~ N(0, 1)² (the sampler's first 2D point through Box-Muller), travelling along -wo, lit by
+// `light`; the samples of the pixel whose key is `pixelKey`.
+glm::dvec3 estimateFootprint(const PeriodicScene& scene, const MaterialSource& source, const glm::dvec2& u,
+                             double sigmaPeriods, const glm::vec3& wo, const PatchLight& light, int spp, int bounces,
+                             SamplerKind sampler, uint64_t pixelKey, RayCounter& counter);
+
+// Standard normal pair by Box-Muller from a point of [0, 1)².
+glm::vec2 gaussianPair(const glm::dvec2& xi);
+inline glm::vec2 gaussianPair(Random& random) {
+    const double a = random.uniformDouble();
+    return gaussianPair(glm::dvec2(a, random.uniformDouble()));
+}
+
+// Calls row(r, counter) for r = 0 .. rows - 1 on `threads` threads (rows taken in turn),
+// then rowDone(rays of that row) if given.
+void forEachRow(int rows, int threads, const std::function<void(int, RayCounter&)>& row,
+                const std::function<void(uint64_t)>& rowDone = {});
 
 }  // namespace neumip::reference

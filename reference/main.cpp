@@ -25,8 +25,15 @@ int main(int argc, char** argv) {
     datasetCommand->add_option("--spp", dataset.spp, "paths per pixel")->check(CLI::Range(1, 1 << 20));
     datasetCommand->add_option("--bounces", dataset.bounces, "indirect bounces (0: direct light only)")->check(CLI::Range(0, 64));
     datasetCommand->add_option("--seed", dataset.seed, "seed of directions and samples");
-    datasetCommand->add_option("--max-disk-radius", dataset.maxDiskRadius, "largest |xy| of a drawn direction (0.95: 18° above the horizon)")
+    datasetCommand->add_option("--max-disk-radius", dataset.maxDiskRadius, "largest |xy| of a drawn direction (0.995: 5.7° above the horizon)")
         ->check(CLI::Range(0.0, 0.999));
+    std::string datasetKind = "images", datasetSampler = "sobol";
+    datasetCommand->add_option("--kind", datasetKind, "images (one σ0 image per direction pair) or queries (per-sample directions, every level)")
+        ->check(CLI::IsMember({"images", "queries"}));
+    datasetCommand->add_option("--buffers", dataset.buffers, "queries: buffers K per level")->check(CLI::Range(1, 1 << 16));
+    datasetCommand->add_option("--levels", dataset.levels, "queries: levels L")->check(CLI::Range(1, 16));
+    datasetCommand->add_option("--sampler", datasetSampler, "sobol (Owen-scrambled low discrepancy) or independent")
+        ->check(CLI::IsMember({"independent", "sobol"}));
     datasetCommand->add_option("--threads", dataset.threads, "worker threads")->check(CLI::Range(1, 256));
     datasetCommand->add_flag("!--no-progress", dataset.progress, "no progress bar");
 
@@ -40,6 +47,20 @@ int main(int argc, char** argv) {
     benchCommand->add_option("--bounces", bench.bounces, "indirect bounces")->check(CLI::Range(0, 64));
     benchCommand->add_option("--threads", bench.threads, "worker threads")->check(CLI::Range(1, 256));
     benchCommand->add_option("--seed", bench.seed, "seed");
+    std::string benchSampler = "sobol";
+    benchCommand->add_option("--sampler", benchSampler, "sobol or independent")->check(CLI::IsMember({"independent", "sobol"}));
+
+    VarianceOptions variance;
+    auto* varianceCommand = app.add_subcommand("variance", "relative rms error of both samplers against a converged render");
+    varianceCommand->add_option("sources", variance.sources, "material sources .json")->required();
+    varianceCommand->add_option("--resolution", variance.resolution, "texels per period")->check(CLI::Range(1, 8192));
+    varianceCommand->add_option("--pairs", variance.pairs, "direction pairs per source")->check(CLI::Range(1, 1000));
+    varianceCommand->add_option("--spp", variance.spp, "paths per pixel compared")->check(CLI::Range(1, 1 << 20));
+    varianceCommand->add_option("--reference-spp", variance.referenceSpp, "paths per pixel of the converged render")
+        ->check(CLI::Range(1, 1 << 20));
+    varianceCommand->add_option("--bounces", variance.bounces, "indirect bounces")->check(CLI::Range(0, 64));
+    varianceCommand->add_option("--threads", variance.threads, "worker threads")->check(CLI::Range(1, 256));
+    varianceCommand->add_option("--seed", variance.seed, "seed");
 
     RenderOptions render;
     auto* renderCommand = app.add_subcommand("render", "render a scene script with the real mesostructure (docs/scene-format.md)");
@@ -50,15 +71,23 @@ int main(int argc, char** argv) {
     renderCommand->add_option("--threads", render.threads, "worker threads")->check(CLI::Range(1, 256));
     renderCommand->add_option("--seed", render.seed, "seed");
     renderCommand->add_flag("!--no-progress", render.progress, "no progress bar");
+    std::string renderSampler = "sobol";
+    renderCommand->add_option("--sampler", renderSampler, "sobol or independent")->check(CLI::IsMember({"independent", "sobol"}));
 
     CLI11_PARSE(app, argc, argv);
     try {
+        dataset.kind = datasetKind == "queries" ? DatasetKind::Queries : DatasetKind::Images;
+        dataset.sampler = parseSamplerKind(datasetSampler);
+        bench.sampler = parseSamplerKind(benchSampler);
+        render.sampler = parseSamplerKind(renderSampler);
         if (*datasetCommand) {
             const DatasetReport report = makeDataset(dataset);
             std::fprintf(stderr, "wrote %s: %.1f s, %.3g rays, %.2f Mrays/s\n", dataset.out.c_str(), report.seconds,
                          double(report.rays), report.rays / report.seconds * 1e-6);
         } else if (*benchCommand) {
             runBenchmark(bench);
+        } else if (*varianceCommand) {
+            runVariance(variance);
         } else if (*renderCommand) {
             renderScene(render);
         }

@@ -22,12 +22,54 @@ namespace {
 // The pixel filter is truncated at this many standard deviations (docs/conventions.md).
 constexpr float kFilterTruncation = 3.0f;
 
+// The independent sampler's pixel filter: rejection of Box-Muller values.
 float truncatedGaussian(Random& random) {
     for (;;) {
         const glm::vec2 g = gaussianPair(random);
         if (std::abs(g.x) <= kFilterTruncation) return g.x;
         if (std::abs(g.y) <= kFilterTruncation) return g.y;
     }
+}
+
+// Standard normal quantile: Acklam's rational approximation refined by one Halley step
+// (about 1e-15 relative), for p in (0, 1).
+double normalQuantile(double p) {
+    static const double a[] = {-3.969683028665376e+01, 2.209460984245205e+02, -2.759285104469687e+02,
+                               1.383577518672690e+02, -3.066479806614716e+01, 2.506628277459239e+00};
+    static const double b[] = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02,
+                               6.680131188771972e+01, -1.328068155288572e+01};
+    static const double c[] = {-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00,
+                               -2.549732539343734e+00, 4.374664141464968e+00, 2.938163982698783e+00};
+    static const double d[] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00, 3.754408661907416e+00};
+    double x;
+    if (p < 0.02425) {
+        const double q = std::sqrt(-2.0 * std::log(p));
+        x = (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) / ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1.0);
+    } else if (p > 1.0 - 0.02425) {
+        const double q = std::sqrt(-2.0 * std::log(1.0 - p));
+        x = -(((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) / ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1.0);
+    } else {
+        const double q = p - 0.5, r = q * q;
+        x = (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
+            (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1.0);
+    }
+    const double e = 0.5 * std::erfc(-x / std::sqrt(2.0)) - p;
+    const double u = e * std::sqrt(2.0 * M_PI) * std::exp(0.5 * x * x);
+    return x - u / (1.0 + 0.5 * x * u);
+}
+
+// The pixel filter's offset (pixels): per axis a Gaussian of σ = kPixelFilterSigma truncated
+// at kFilterTruncation σ. The low-discrepancy sampler maps its 2D point through the inverse CDF
+// (stratification survives); the independent one rejects.
+glm::vec2 pixelFilterOffset(PixelSampler& sampler) {
+    if (sampler.kind() == SamplerKind::Independent) {
+        const float gx = truncatedGaussian(sampler.random());
+        return kPixelFilterSigma * glm::vec2(gx, truncatedGaussian(sampler.random()));
+    }
+    static const double tail = 0.5 * std::erfc(double(kFilterTruncation) / std::sqrt(2.0));
+    const glm::dvec2 xi = sampler.next2D();
+    return kPixelFilterSigma * glm::vec2(float(normalQuantile(tail + xi.x * (1.0 - 2.0 * tail))),
+                                         float(normalQuantile(tail + xi.y * (1.0 - 2.0 * tail))));
 }
 
 // The plane mesh: [-1, 1]² in XZ, normal +y, mesh uv u = (x + 1)/2, v = (1 - z)/2; with
@@ -62,6 +104,7 @@ Image renderFlat(const Shot& shot, const PeriodicScene& scene, const MaterialSou
     s.bounces = o.bounces;
     s.threads = o.threads;
     s.key = key;
+    s.sampler = o.sampler;
     Progress progress("render " + shot.name, uint64_t(shot.width), o.progress);
     const Image m = renderFootprintImage(scene, source, direction(shot.wi), direction(shot.wo), s,
                                          [&](uint64_t rays) { progress.advance(1, rays); });
@@ -125,13 +168,15 @@ Image renderShot(const Shot& shot, const PeriodicScene& scene, const MaterialSou
         for (int y; (y = nextRow++) < h;) {
             RayCounter counter;
             for (int x = 0; x < w; ++x) {
-                Random random(hashKey(key, uint64_t(x), uint64_t(y)));
+                PixelSampler sampler(o.sampler, hashKey(key, uint64_t(x), uint64_t(y)));
                 glm::dvec3 sum(0.0);
                 int onMesh = 0;
                 for (int k = 0; k < o.spp; ++k) {
+                    sampler.startSample(uint32_t(k));
                     // Pixel centre (x + 0.5, y + 0.5), y down, plus the Gaussian pixel filter.
-                    const float px = x + 0.5f + kPixelFilterSigma * truncatedGaussian(random);
-                    const float py = y + 0.5f + kPixelFilterSigma * truncatedGaussian(random);
+                    const glm::vec2 offset = pixelFilterOffset(sampler);
+                    const float px = x + 0.5f + offset.x;
+                    const float py = y + 0.5f + offset.y;
                     const float ndcX = 2.0f * px / w - 1.0f, ndcY = 1.0f - 2.0f * py / h;
                     const glm::vec3 nearPoint = unproject(ndcX, ndcY, -1.0f);
                     const glm::vec3 d = glm::normalize(unproject(ndcX, ndcY, 1.0f) - nearPoint);
@@ -145,7 +190,7 @@ Image renderShot(const Shot& shot, const PeriodicScene& scene, const MaterialSou
                     if (local.z >= 0.0f) continue;  // seen from below: ωo.z <= 0, black
                     glm::vec3 origin = patch.toLocalPoint(p);
                     origin.z = 0.0f;  // on the top plane exactly
-                    sum += glm::dvec3(tracePath(scene, source, origin, local, light, o.bounces, random, counter));
+                    sum += glm::dvec3(tracePath(scene, source, origin, local, light, o.bounces, sampler, counter));
                 }
                 const glm::dvec3 background = glm::dvec3(shot.background) * double(o.spp - onMesh);
                 for (int c = 0; c < 3; ++c) image.at(x, y, c) = float((sum[c] + background[c]) / o.spp);

@@ -8,6 +8,7 @@
 
 #include "imaging/image.h"
 #include "reference/periodic_scene.h"
+#include "reference/sampler.h"
 #include "scene/scene.h"
 
 namespace neumip::reference {
@@ -19,6 +20,7 @@ struct RenderOptions {
     int bounces = 1;
     int threads = 1;
     uint64_t seed = 1;
+    SamplerKind sampler = SamplerKind::Sobol;
     bool progress = true;
 };
 

@@ -29,7 +29,7 @@ bool PatchLight::toward(const glm::vec3& p, glm::vec3& wi, float& distance, floa
 }
 
 glm::vec3 tracePath(const PeriodicScene& scene, const MaterialSource& source, glm::vec3 origin, glm::vec3 direction,
-                    const PatchLight& light, int bounces, Random& random, RayCounter& counter) {
+                    const PatchLight& light, int bounces, PixelSampler& sampler, RayCounter& counter) {
     constexpr float kInf = std::numeric_limits<float>::infinity();
     glm::vec3 radiance(0.0f), throughput(1.0f);
     for (int depth = 0;; ++depth) {
@@ -53,7 +53,8 @@ glm::vec3 tracePath(const PeriodicScene& scene, const MaterialSource& source, gl
             }
         }
         if (depth == bounces) break;
-        const float xi0 = random.uniform(), xi1 = random.uniform(), xi2 = random.uniform();
+        float xi0, xi1, xi2;
+        sampler.nextBrdf(xi0, xi1, xi2);
         const BrdfSample s = sampleBrdf(brdf, wo, xi0, xi1, xi2);
         if (s.weight == glm::vec3(0.0f)) break;
         throughput *= s.weight;

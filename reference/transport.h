@@ -6,7 +6,7 @@
 #include <cstdint>
 
 #include "reference/periodic_scene.h"
-#include "reference/random.h"
+#include "reference/sampler.h"
 
 namespace neumip::reference {
 
@@ -32,8 +32,10 @@ struct PatchLight {
 };
 
 // One path from `origin` along `direction` (unit). bounces = 0: direct light only; each
-// further bounce adds one scattering event before the light is connected.
+// further bounce adds one scattering event before the light is connected, its BRDF sample drawn
+// from `sampler` (the next dimensions of the current sample; next-event estimation toward the
+// light draws none).
 glm::vec3 tracePath(const PeriodicScene& scene, const MaterialSource& source, glm::vec3 origin, glm::vec3 direction,
-                    const PatchLight& light, int bounces, Random& random, RayCounter& counter);
+                    const PatchLight& light, int bounces, PixelSampler& sampler, RayCounter& counter);
 
 }  // namespace neumip::reference

@@ -1,36 +1,50 @@
 #!/usr/bin/env bash
-# Makes the training datasets of the shipped materials (docs/reference.md, "Datasets"):
-# 200 training + 40 held-out direction pairs at 256² per material, 16 paths per pixel, one
-# indirect bounce, seed 1, into datasets/NAME (git-ignored).
+# Makes the training datasets of the shipped materials (docs/reference.md, "Datasets"), into the
+# git-ignored datasets/ folder, one seeded command per dataset (each printed before it runs):
+#   datasets/NAME_q  query dataset: 128 buffers per level, 8 levels at 256² >> s, 40 held-out pairs
+#   datasets/NAME    image dataset: 200 training + 40 held-out direction pairs at 256²
+# both with directions on the projected disk of radius 0.995, SPP paths per pixel of the
+# low-discrepancy sampler, one indirect bounce, seed 1. The tool writes DIR.partial and renames
+# it to DIR when complete, so a reader never sees a half-written dataset.
 #
-#   scripts/make-datasets.sh                 # all four, one after the other
-#   scripts/make-datasets.sh wool cliff      # only these
-#   scripts/make-datasets.sh wool_twisted_wide   # wool_twisted with directions down to 8° above
-#                                               # the horizon (|xy| <= 0.99 instead of 0.95)
+#   scripts/make-datasets.sh                      # all eight: cliff_q cliff specular_q specular ...
+#   scripts/make-datasets.sh wool cliff_q         # only these (NAME: image, NAME_q: query dataset)
+#   scripts/make-datasets.sh wool_twisted_wide    # the older wool_twisted image dataset, radius 0.99
 #
-# Environment: BUILD (default build-ref) holds bin neumip-reference; THREADS (default 2).
-# The data (dataset.json, image pixels) is the same bit for bit for any THREADS.
+# Environment: BUILD (default build-ref) holds bin neumip-reference; THREADS (default 2);
+# SPP (default 12). The data (dataset.json, image pixels) is the same bit for bit for any THREADS.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${BUILD:-build-ref}
 THREADS=${THREADS:-2}
+SPP=${SPP:-12}
 REF="$BUILD/reference/neumip-reference"
 [ -x "$REF" ] || { echo "make-datasets: $REF not built (cmake --build $BUILD --target neumip-reference)" >&2; exit 1; }
 
-dataset() {  # NAME SOURCE [OPTION...]: one seeded, documented command per dataset
-    # Written beside the final folder and moved in place when complete, so a reader never sees
-    # a half-written dataset.
-    rm -rf "datasets/$1.partial"
-    "$REF" dataset "sources/$2.json" --out "datasets/$1.partial" \
-        --resolution 256 --pairs 200 --validation 40 --spp 16 --bounces 1 --seed 1 --threads "$THREADS" "${@:3}"
-    rm -rf "datasets/$1"
-    mv "datasets/$1.partial" "datasets/$1"
+run() {  # prints the command, then runs it
+    echo "+ $*" >&2
+    "$@"
 }
 
-materials=("$@")
-[ ${#materials[@]} -gt 0 ] || materials=(cliff specular wool wool_twisted)
-for m in "${materials[@]}"; do
-    if [ "$m" = wool_twisted_wide ]; then dataset "$m" wool_twisted --max-disk-radius 0.99; continue; fi
-    [ -f "sources/$m.json" ] || { echo "make-datasets: no source sources/$m.json" >&2; exit 1; }
-    dataset "$m" "$m"
+images() {  # NAME SOURCE [OPTION...]
+    run "$REF" dataset "sources/$2.json" --out "datasets/$1" --kind images \
+        --resolution 256 --pairs 200 --validation 40 --max-disk-radius 0.995 \
+        --spp "$SPP" --bounces 1 --seed 1 --threads "$THREADS" "${@:3}"
+}
+
+queries() {  # NAME SOURCE
+    run "$REF" dataset "sources/$2.json" --out "datasets/$1" --kind queries \
+        --resolution 256 --buffers 128 --levels 8 --validation 40 --max-disk-radius 0.995 \
+        --spp "$SPP" --bounces 1 --seed 1 --threads "$THREADS"
+}
+
+names=("$@")
+[ ${#names[@]} -gt 0 ] || names=(cliff_q cliff specular_q specular wool_q wool wool_twisted_q wool_twisted)
+for name in "${names[@]}"; do
+    if [ "$name" = wool_twisted_wide ]; then images "$name" wool_twisted --max-disk-radius 0.99; continue; fi
+    material=${name%_q}
+    [ -f "sources/$material.json" ] || { echo "make-datasets: no source sources/$material.json" >&2; exit 1; }
+    start=$(date +%s)
+    if [ "$name" != "$material" ]; then queries "$name" "$material"; else images "$name" "$material"; fi
+    echo "make-datasets: datasets/$name: $(( $(date +%s) - start )) s" >&2
 done

@@ -126,7 +126,7 @@ int jumpsAcross(const PeriodicScene& scene, const MaterialSource& source, bool e
         for (int side = 0; side < 2; ++side) {
             const float across = edge + (side == 0 ? -kDelta : kDelta);
             const glm::vec3 origin = edgeAlongV ? glm::vec3(across, along, 0.0f) : glm::vec3(along, across, 0.0f);
-            Random unused(0);
+            PixelSampler unused(SamplerKind::Independent, 0);
             RayCounter counter;
             m[side] = tracePath(scene, source, origin, glm::normalize(d), light, 0, unused, counter).y;
         }
