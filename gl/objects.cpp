@@ -7,18 +7,16 @@
 
 namespace neumip::gl {
 
-Buffer::Buffer(const Api& api) : Object(api, 0) { api.GenBuffers(1, &id_); }
-Buffer::~Buffer() {
-    if (id_) api_->DeleteBuffers(1, &id_);
+Buffer::Buffer(const Api& api) : Object(api, [](const Api& gl, GLuint id) { gl.DeleteBuffers(1, &id); }) {
+    api.GenBuffers(1, &id_);
 }
 void Buffer::setData(GLenum target, const void* data, size_t bytes, GLenum usage) {
     api_->BindBuffer(target, id_);
     api_->BufferData(target, GLsizeiptr(bytes), data, usage);
 }
 
-VertexArray::VertexArray(const Api& api) : Object(api, 0) { api.GenVertexArrays(1, &id_); }
-VertexArray::~VertexArray() {
-    if (id_) api_->DeleteVertexArrays(1, &id_);
+VertexArray::VertexArray(const Api& api) : Object(api, [](const Api& gl, GLuint id) { gl.DeleteVertexArrays(1, &id); }) {
+    api.GenVertexArrays(1, &id_);
 }
 void VertexArray::attribute(GLuint index, const Buffer& buffer, int components, size_t stride, size_t offset) {
     api_->BindVertexArray(id_);
@@ -31,9 +29,8 @@ void VertexArray::elements(const Buffer& indices) {
     api_->BindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices.id());
 }
 
-Texture2D::Texture2D(const Api& api) : Object(api, 0) { api.GenTextures(1, &id_); }
-Texture2D::~Texture2D() {
-    if (id_) api_->DeleteTextures(1, &id_);
+Texture2D::Texture2D(const Api& api) : Object(api, [](const Api& gl, GLuint id) { gl.DeleteTextures(1, &id); }) {
+    api.GenTextures(1, &id_);
 }
 void Texture2D::allocate(GLenum internalFormat, int width, int height, int levels) {
     api_->BindTexture(GL_TEXTURE_2D, id_);
@@ -54,18 +51,15 @@ void Texture2D::setSampling(GLenum minFilter, GLenum magFilter, GLenum wrap) {
     api_->TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GLint(wrap));
 }
 
-Renderbuffer::Renderbuffer(const Api& api, GLenum internalFormat, int width, int height) : Object(api, 0) {
+Renderbuffer::Renderbuffer(const Api& api, GLenum internalFormat, int width, int height)
+    : Object(api, [](const Api& gl, GLuint id) { gl.DeleteRenderbuffers(1, &id); }) {
     api.GenRenderbuffers(1, &id_);
     api.BindRenderbuffer(GL_RENDERBUFFER, id_);
     api.RenderbufferStorage(GL_RENDERBUFFER, internalFormat, width, height);
 }
-Renderbuffer::~Renderbuffer() {
-    if (id_) api_->DeleteRenderbuffers(1, &id_);
-}
 
-Framebuffer::Framebuffer(const Api& api) : Object(api, 0) { api.GenFramebuffers(1, &id_); }
-Framebuffer::~Framebuffer() {
-    if (id_) api_->DeleteFramebuffers(1, &id_);
+Framebuffer::Framebuffer(const Api& api) : Object(api, [](const Api& gl, GLuint id) { gl.DeleteFramebuffers(1, &id); }) {
+    api.GenFramebuffers(1, &id_);
 }
 void Framebuffer::attachColor(const Texture2D& texture, int index) {
     api_->BindFramebuffer(GL_FRAMEBUFFER, id_);
@@ -133,7 +127,8 @@ GLuint compile(const Api& gl, GLenum stage, const std::string& source) {
 
 }  // namespace
 
-Program::Program(const Api& api, const std::string& vertexSource, const std::string& fragmentSource) : Object(api, 0) {
+Program::Program(const Api& api, const std::string& vertexSource, const std::string& fragmentSource)
+    : Object(api, [](const Api& gl, GLuint id) { gl.DeleteProgram(id); }) {
     const GLuint vs = compile(api, GL_VERTEX_SHADER, vertexSource);
     GLuint fs = 0;
     try {
@@ -152,19 +147,14 @@ Program::Program(const Api& api, const std::string& vertexSource, const std::str
     api.GetProgramiv(id_, GL_LINK_STATUS, &ok);
     if (!ok) {
         const std::string log = infoLog(id_, api.GetProgramiv, api.GetProgramInfoLog);
-        api.DeleteProgram(id_);
-        id_ = 0;
+        reset();
         throw std::runtime_error("program does not link:\n" + log);
     }
 }
-Program::~Program() {
-    if (id_) api_->DeleteProgram(id_);
-}
 GLint Program::uniform(const char* name) const { return api_->GetUniformLocation(id_, name); }
 
-TimerQuery::TimerQuery(const Api& api) : Object(api, 0) { api.GenQueries(1, &id_); }
-TimerQuery::~TimerQuery() {
-    if (id_) api_->DeleteQueries(1, &id_);
+TimerQuery::TimerQuery(const Api& api) : Object(api, [](const Api& gl, GLuint id) { gl.DeleteQueries(1, &id); }) {
+    api.GenQueries(1, &id_);
 }
 void TimerQuery::begin() { api_->BeginQuery(GL_TIME_ELAPSED, id_); }
 void TimerQuery::end() { api_->EndQuery(GL_TIME_ELAPSED); }

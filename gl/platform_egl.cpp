@@ -23,7 +23,27 @@ F eglFunction(const char* name) {
 // surfaceless platform (llvmpipe). No surface: rendering goes to framebuffer objects.
 class EglPlatform final : public Platform {
 public:
+    // A failed start releases what it made: no destructor runs after a throwing constructor.
     EglPlatform() {
+        try {
+            start();
+        } catch (...) {
+            release();
+            throw;
+        }
+    }
+    ~EglPlatform() override { release(); }
+    const char* name() const override { return name_; }
+    void* procAddress(const char* function) const override {
+        return reinterpret_cast<void*>(eglGetProcAddress(function));
+    }
+    void makeCurrent() override {
+        if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
+            throw ContextError("eglMakeCurrent: " + eglErrorName(eglGetError()));
+    }
+
+private:
+    void start() {
         const char* clientExtensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
         if (!clientExtensions) throw ContextError("EGL has no client extensions (no EGL 1.5 platform support)");
         auto getPlatformDisplay = eglFunction<PFNEGLGETPLATFORMDISPLAYEXTPROC>("eglGetPlatformDisplayEXT");
@@ -45,17 +65,6 @@ public:
         }
         throw ContextError(reasons);
     }
-    ~EglPlatform() override { release(); }
-    const char* name() const override { return name_; }
-    void* procAddress(const char* function) const override {
-        return reinterpret_cast<void*>(eglGetProcAddress(function));
-    }
-    void makeCurrent() override {
-        if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
-            throw ContextError("eglMakeCurrent: " + eglErrorName(eglGetError()));
-    }
-
-private:
     void release() {
         if (display_ == EGL_NO_DISPLAY) return;
         eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);

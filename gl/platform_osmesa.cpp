@@ -1,5 +1,7 @@
 #include <GL/osmesa.h>
 
+#include <memory>
+#include <type_traits>
 #include <vector>
 
 #include "gl/platform.h"
@@ -15,26 +17,28 @@ public:
             const int major = minor == 5 ? 4 : 3;
             const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
                                    OSMESA_CONTEXT_MAJOR_VERSION, major, OSMESA_CONTEXT_MINOR_VERSION, minor, 0};
-            context_ = OSMesaCreateContextAttribs(attribs, nullptr);
+            context_.reset(OSMesaCreateContextAttribs(attribs, nullptr));
             if (context_) break;
         }
         if (!context_) throw ContextError("OSMesaCreateContextAttribs refused GL 4.5 and 3.3 core profiles");
-        makeCurrent();
+        makeCurrent();  // when it throws, context_ destroys the context (no destructor runs)
     }
-    ~OsMesaPlatform() override { OSMesaDestroyContext(context_); }
     const char* name() const override { return "osmesa"; }
     void* procAddress(const char* function) const override {
         return reinterpret_cast<void*>(OSMesaGetProcAddress(function));
     }
     void makeCurrent() override {
         // Rendering goes to framebuffer objects; the default buffer only has to exist.
-        if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, kSize, kSize))
+        if (!OSMesaMakeCurrent(context_.get(), buffer_.data(), GL_UNSIGNED_BYTE, kSize, kSize))
             throw ContextError("OSMesaMakeCurrent failed");
     }
 
 private:
     static constexpr int kSize = 16;
-    OSMesaContext context_ = nullptr;
+    struct Destroy {
+        void operator()(OSMesaContext c) const { OSMesaDestroyContext(c); }
+    };
+    std::unique_ptr<std::remove_pointer_t<OSMesaContext>, Destroy> context_;
     std::vector<unsigned char> buffer_ = std::vector<unsigned char>(kSize * kSize * 4);
 };
 
