@@ -1,10 +1,10 @@
 // neumip-bench: ms/frame of the renderer, variants interleaved round-robin so that machine noise
-// hits them alike. Prints the median (and min) over the timed frames after a warm-up, and the
-// first-frame time (shader generation + compile + llvmpipe JIT).
+// hits them alike (render/timing.h). Prints the median (and min) over the timed frames after a
+// warm-up, and the first frame of each program with its parts: shader source generation, GL
+// compile and link, and the first draw (which holds llvmpipe's JIT of the shader variant).
 #include <algorithm>
-#include <chrono>
+#include <functional>
 #include <cstdlib>
-#include <ctime>
 #include <cstdio>
 #include <filesystem>
 #include <vector>
@@ -16,6 +16,7 @@
 #include "material/material.h"
 #include "material/test_material.h"
 #include "render/renderer.h"
+#include "render/timing.h"
 
 using namespace neumip;
 
@@ -25,24 +26,9 @@ struct Variant {
     std::string name;
     Shot shot;
     ShaderOptions options;
-    double firstMs = 0.0;
-    std::vector<double> times;
-    std::vector<double> cpuTimes;
-    bool compiled = false;  // its first frame compiled the shader (later sizes reuse the program)
+    Renderer::DrawTimes first;  // its first frame; first.compiled: it compiled the program
+    FrameSeries times;
 };
-
-// CPU time of the whole process (llvmpipe's rasterizer threads included): on a shared machine
-// it moves far less with other load than wall-clock time does.
-double processCpuMs() {
-    timespec t{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
-}
-
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
 
 Shot planeShot(int size) {
     Shot s;
@@ -118,26 +104,32 @@ int main(int argc, char** argv) {
                     variants.push_back({fmt::format("{} {}² no offset", mesh, size), noOffset, {.foldSceneConstants = true}});
                 variants.push_back({fmt::format("{} {}² trivial shader", mesh, size), floor, {}});
             }
+        std::vector<std::function<double()>> draws;
         for (Variant& v : variants) {
-            v.compiled = v.shot.width == sizes.front();
-            v.firstMs = renderer.draw(v.shot, v.options);  // generation + compile + JIT + draw
+            renderer.draw(v.shot, v.options);
+            v.first = renderer.lastDraw();  // a miss: generation + compile and link + draw with the JIT
             for (int k = 0; k < warmup; ++k) renderer.draw(v.shot, v.options);
+            draws.push_back([&renderer, &v] { return renderer.draw(v.shot, v.options); });
         }
-        for (int k = 0; k < frames; ++k)
-            for (Variant& v : variants) {
-                const double cpuStart = processCpuMs();
-                v.times.push_back(renderer.draw(v.shot, v.options));
-                v.cpuTimes.push_back(processCpuMs() - cpuStart);
-            }
+        const std::vector<FrameSeries> series = timeInterleaved(draws, frames);
+        for (size_t k = 0; k < variants.size(); ++k) variants[k].times = series[k];
 
-        std::printf("\n%-36s %12s %10s %10s %12s\n", "variant", "first frame", "median ms", "min ms", "median CPU ms");
-        for (const Variant& v : variants)
-            std::printf("%-36s %12s %10.2f %10.2f %12.2f\n", v.name.c_str(),
-                        v.compiled ? fmt::format("{:.0f} ms", v.firstMs).c_str() : "(same code)", median(v.times),
-                        *std::min_element(v.times.begin(), v.times.end()), median(v.cpuTimes));
+        std::printf("\n%-36s %12s %9s %9s %9s %10s %10s %12s\n", "variant", "first frame", "source", "compile", "draw",
+                    "median ms", "min ms", "median CPU ms");
+        for (const Variant& v : variants) {
+            const std::string first = v.first.compiled ? fmt::format("{:.0f} ms", v.first.totalMs()) : "(same code)";
+            auto part = [&](double ms) { return v.first.compiled ? fmt::format("{:.0f}", ms) : std::string("-"); };
+            std::printf("%-36s %12s %9s %9s %9s %10.2f %10.2f %12.2f\n", v.name.c_str(), first.c_str(), part(v.first.sourceMs).c_str(),
+                        part(v.first.compileMs).c_str(), part(v.first.drawMs).c_str(), median(v.times.wall),
+                        *std::min_element(v.times.wall.begin(), v.times.wall.end()), median(v.times.cpu));
+        }
         std::printf("(%d frames each, interleaved; wall-clock ms per frame including glFinish; CPU ms: all threads\n"
-                    " of the process, which other load on the machine inflates less; first frame includes shader\n"
-                    " generation, compile and llvmpipe JIT)\n", frames);
+                    " of the process, which other load on the machine inflates less. First frame: the first draw of\n"
+                    " a program not yet compiled = shader source generation + GL compile and link of both passes +\n"
+                    " the draw with glFinish, which on llvmpipe holds the JIT of the shader variant; Mesa's on-disk\n"
+                    " shader cache is %s. \"(same code)\": an earlier variant compiled its program (another size\n"
+                    " or the same code).)\n",
+                    frames, warmCache ? "on (--warm-cache)" : "off");
     } catch (const std::exception& e) {
         std::fprintf(stderr, "neumip-bench: %s\n", e.what());
         return 1;

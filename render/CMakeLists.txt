@@ -11,6 +11,10 @@ endforeach()
 string(APPEND GLSL_HEADER "}  // namespace neumip::glsl\n")
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/glsl_sources.h CONTENT "${GLSL_HEADER}" @ONLY)
 
-add_library(neumip_render shader_source.cpp gpu_material.cpp renderer.cpp)
+# Medians, the process CPU clock and the interleaved timing loop, without GL (render/timing.h).
+add_library(neumip_timing STATIC timing.cpp)
+target_include_directories(neumip_timing PUBLIC ${PROJECT_SOURCE_DIR})
+
+add_library(neumip_render shader_source.cpp gpu_material.cpp renderer.cpp program_key.cpp)
 target_include_directories(neumip_render PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(neumip_render PUBLIC neumip_gl neumip_material neumip_scene neumip_meshes neumip_imaging)
+target_link_libraries(neumip_render PUBLIC neumip_gl neumip_material neumip_scene neumip_meshes neumip_imaging neumip_timing)

@@ -25,34 +25,47 @@ Renderer::~Renderer() = default;
 void Renderer::setMaterial(const Material& material, LatentPrecision precision) {
     material_ = &material;
     classic_ = nullptr;
-    programs_.clear();
+    identity_ = identifyMaterial(material);
     pyramid_ = uploadLatents(api(), material.pyramid, precision);
-    offset_.reset();
-    if (material.offset) offset_ = uploadLatents(api(), material.offset->texture, precision);
+    offset_ = material.offset ? uploadLatents(api(), material.offset->texture, precision) : GpuLatents{};
 }
 
 void Renderer::setMaterial(const ClassicMaterial& material) {
     validateClassicMaterial(material, "classic material '" + material.name + "'");
     material_ = nullptr;
     classic_ = &material;
-    programs_.clear();
+    identity_ = identifyMaterial(material);
     pyramid_ = uploadLatents(api(), material.maps, LatentPrecision::Float);
-    offset_.reset();
+    offset_ = {};
 }
 
-ShaderSources Renderer::shaders(const Shot& shot, const ShaderOptions& options) const {
-    if (classic_) return generateClassicShaders(*classic_, shot, options);
-    if (!material_) throw std::logic_error("Renderer: draw or prepare before setMaterial");
-    return generateShaders(*material_, shot, options);
+ProgramKey Renderer::programKey(const Shot& shot, const ShaderOptions& options) const {
+    if (!material_ && !classic_) throw std::logic_error("Renderer: draw or prepare before setMaterial");
+    return neumip::programKey(identity_, shot, options);
+}
+
+bool Renderer::hasProgram(const Shot& shot, const ShaderOptions& options) const {
+    return programs_.count(programKey(shot, options)) != 0;
 }
 
 int Renderer::flatResolution() const { return classic_ ? classic_->maps.resolution : material_->pyramid.resolution; }
 
-const gl::Program& Renderer::program(const std::string& vertex, const std::string& fragment) {
-    const std::string key = vertex + '\x1f' + fragment;
-    auto it = programs_.find(key);
-    if (it == programs_.end()) it = programs_.emplace(key, gl::Program(api(), vertex, fragment)).first;
-    return it->second;
+const Renderer::Programs& Renderer::programs(const Shot& shot, const ShaderOptions& options) {
+    using Clock = std::chrono::steady_clock;
+    const ProgramKey key = programKey(shot, options);
+    last_ = {};
+    if (auto it = programs_.find(key); it != programs_.end()) return it->second;
+    const auto start = Clock::now();
+    const ShaderSources sources =
+        classic_ ? generateClassicShaders(*classic_, shot, options) : generateShaders(*material_, shot, options);
+    const auto generated = Clock::now();
+    Programs p;
+    p.material = gl::Program(api(), sources.vertex, sources.fragment);
+    if (!sources.surfaceFragment.empty()) p.surface = gl::Program(api(), sources.surfaceVertex, sources.surfaceFragment);
+    last_.compiled = true;
+    last_.sourceMs = std::chrono::duration<double, std::milli>(generated - start).count();
+    last_.compileMs = std::chrono::duration<double, std::milli>(Clock::now() - generated).count();
+    return programs_.emplace(key, std::move(p)).first->second;
 }
 
 Renderer::MeshBuffers& Renderer::mesh(const std::string& name) {
@@ -80,35 +93,31 @@ void Renderer::resizeTarget(int width, int height) {
         t.setSampling(GL_NEAREST, GL_NEAREST, GL_CLAMP_TO_EDGE);
         return t;
     };
-    color_.emplace(floatTarget());
-    depth_.emplace(gl, GL_DEPTH_COMPONENT24, width, height);
-    framebuffer_.emplace(gl);
-    framebuffer_->attachColor(*color_);
-    framebuffer_->attachDepth(*depth_);
-    framebuffer_->requireComplete();
+    color_ = floatTarget();
+    depth_ = gl::Renderbuffer(gl, GL_DEPTH_COMPONENT24, width, height);
+    framebuffer_ = gl::Framebuffer(gl);
+    framebuffer_.attachColor(color_);
+    framebuffer_.attachDepth(depth_);
+    framebuffer_.requireComplete();
     surface_.clear();
-    surfaceFramebuffer_.emplace(gl);
+    surfaceFramebuffer_ = gl::Framebuffer(gl);
     for (int k = 0; k < 2; ++k) {
         surface_.push_back(floatTarget());
-        surfaceFramebuffer_->attachColor(surface_.back(), k);
+        surfaceFramebuffer_.attachColor(surface_.back(), k);
     }
-    surfaceFramebuffer_->attachDepth(*depth_);
-    surfaceFramebuffer_->setDrawBuffers(2);
-    surfaceFramebuffer_->requireComplete();
+    surfaceFramebuffer_.attachDepth(depth_);
+    surfaceFramebuffer_.setDrawBuffers(2);
+    surfaceFramebuffer_.requireComplete();
     width_ = width;
     height_ = height;
 }
 
-void Renderer::prepare(const Shot& shot, const ShaderOptions& options) {
-    const ShaderSources sources = shaders(shot, options);
-    program(sources.vertex, sources.fragment);
-    if (!sources.surfaceFragment.empty()) program(sources.surfaceVertex, sources.surfaceFragment);
-}
+void Renderer::prepare(const Shot& shot, const ShaderOptions& options) { programs(shot, options); }
 
 void Renderer::drawSurfacePass(const Shot& shot, const gl::Program& p) {
     const gl::Api& gl = api();
     gl::DrawState state;
-    state.framebuffer = surfaceFramebuffer_->id();
+    state.framebuffer = surfaceFramebuffer_.id();
     state.viewportWidth = width_;
     state.viewportHeight = height_;
     gl::applyDrawState(gl, state);
@@ -135,7 +144,7 @@ void Renderer::drawMaterialPass(const Shot& shot, const gl::Program& p) {
     const gl::Api& gl = api();
     const bool flat = shot.mode == ShotMode::Flat;
     gl::DrawState state;
-    state.framebuffer = framebuffer_->id();
+    state.framebuffer = framebuffer_.id();
     state.viewportWidth = width_;
     state.viewportHeight = height_;
     // Mesh shots: shade only where the surface pass left depth < 1 (the triangle is at depth 1).
@@ -155,9 +164,8 @@ void Renderer::drawMaterialPass(const Shot& shot, const gl::Program& p) {
         gl.BindTexture(GL_TEXTURE_2D, texture.id());
         gl.Uniform1i(p.uniform(uniform.c_str()), unit++);
     };
-    for (size_t k = 0; k < pyramid_->textures.size(); ++k) bind(pyramid_->textures[k], fmt::format("uPyramid{}", k));
-    if (offset_)
-        for (size_t k = 0; k < offset_->textures.size(); ++k) bind(offset_->textures[k], fmt::format("uOffset{}", k));
+    for (size_t k = 0; k < pyramid_.textures.size(); ++k) bind(pyramid_.textures[k], fmt::format("uPyramid{}", k));
+    for (size_t k = 0; k < offset_.textures.size(); ++k) bind(offset_.textures[k], fmt::format("uOffset{}", k));
     if (!flat) {
         bind(surface_[0], "uSurfaceUv");
         bind(surface_[1], "uSurfaceDirections");
@@ -171,23 +179,24 @@ void Renderer::drawMaterialPass(const Shot& shot, const gl::Program& p) {
 }
 
 double Renderer::draw(const Shot& shot, const ShaderOptions& options) {
-    const ShaderSources sources = shaders(shot, options);
+    programKey(shot, options);  // no material: throws, whatever the size
     const bool flat = shot.mode == ShotMode::Flat;
     const int width = flat ? flatResolution() : shot.width;
     const int height = flat ? flatResolution() : shot.height;
     if (width <= 0 || height <= 0) {  // a zero-size viewport (a minimised window) draws nothing
         width_ = height_ = 0;
+        last_ = {};
         return 0.0;
     }
-    const gl::Program& materialPass = program(sources.vertex, sources.fragment);
-    const gl::Program* surfacePass = flat ? nullptr : &program(sources.surfaceVertex, sources.surfaceFragment);
+    const Programs& p = programs(shot, options);
     const auto start = std::chrono::steady_clock::now();
     resizeTarget(width, height);
-    if (surfacePass) drawSurfacePass(shot, *surfacePass);
-    drawMaterialPass(shot, materialPass);
+    if (!flat) drawSurfacePass(shot, p.surface);
+    drawMaterialPass(shot, p.material);
     api().BindVertexArray(0);
     api().Finish();
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    last_.drawMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return last_.drawMs;
 }
 
 Image Renderer::readback() const {
@@ -195,7 +204,7 @@ Image Renderer::readback() const {
     if (width_ == 0 || height_ == 0) return image;
     const gl::Api& gl = api();
     std::vector<float> rows(image.pixels.size());
-    gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer_->id());
+    gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
     gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
     gl.ReadPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, rows.data());
     const size_t row = size_t(width_) * 4;
@@ -207,8 +216,8 @@ Image Renderer::readback() const {
 void Renderer::present(GLuint framebuffer, int width, int height, float exposureStops) {
     const gl::Api& gl = api();
     if (!displayProgram_)
-        displayProgram_.emplace(gl, "#version 330 core\n" + std::string(glsl::fullscreen_vert),
-                                "#version 330 core\n" + std::string(glsl::display_frag));
+        displayProgram_ = gl::Program(gl, "#version 330 core\n" + std::string(glsl::fullscreen_vert),
+                                      "#version 330 core\n" + std::string(glsl::display_frag));
     gl::DrawState state;
     state.framebuffer = framebuffer;
     state.viewportWidth = width;
@@ -217,10 +226,10 @@ void Renderer::present(GLuint framebuffer, int width, int height, float exposure
     state.clearDepth = false;
     gl::applyDrawState(gl, state);
     if (!color_ || width_ == 0 || height_ == 0) return;
-    gl.UseProgram(displayProgram_->id());
-    gl::bindTextures(gl, {&*color_});
-    gl.Uniform1i(displayProgram_->uniform("uImage"), 0);
-    gl.Uniform1f(displayProgram_->uniform("uExposureScale"), std::exp2(exposureStops));
+    gl.UseProgram(displayProgram_.id());
+    gl::bindTextures(gl, {&color_});
+    gl.Uniform1i(displayProgram_.uniform("uImage"), 0);
+    gl.Uniform1f(displayProgram_.uniform("uExposureScale"), std::exp2(exposureStops));
     gl.BindVertexArray(emptyVao_.id());
     gl.DrawArrays(GL_TRIANGLES, 0, 3);
     gl.BindVertexArray(0);

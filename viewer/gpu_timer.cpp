@@ -7,6 +7,7 @@ GpuTimer::GpuTimer(const gl::Api& api, int queries) : pending_(size_t(queries), 
 }
 
 void GpuTimer::begin() {
+    if (queries_.empty()) return;
     if (pending_[next_]) {  // all queries in flight: drop the oldest result rather than wait
         pending_[next_] = false;
         oldest_ = (next_ + 1) % int(queries_.size());
@@ -15,13 +16,14 @@ void GpuTimer::begin() {
 }
 
 void GpuTimer::end() {
+    if (queries_.empty()) return;
     queries_[next_].end();
     pending_[next_] = true;
     next_ = (next_ + 1) % int(queries_.size());
 }
 
 std::optional<double> GpuTimer::poll() {
-    if (!pending_[oldest_] || !queries_[oldest_].ready()) return std::nullopt;
+    if (queries_.empty() || !pending_[oldest_] || !queries_[oldest_].ready()) return std::nullopt;
     pending_[oldest_] = false;
     const double ms = queries_[oldest_].milliseconds();
     oldest_ = (oldest_ + 1) % int(queries_.size());

@@ -10,6 +10,7 @@ namespace neumip::viewer {
 
 class GpuTimer {
 public:
+    GpuTimer() = default;  // no queries: begin, end and poll do nothing
     explicit GpuTimer(const gl::Api& api, int queries = 4);
     void begin();
     void end();

@@ -85,11 +85,13 @@ public:
         p.height = shot.height;
         p.vsync = o.vsync;
         p.title = "neumip-view";
-        context_ = gl::createContext(gl::Backend::Glfw, p);
-        window_ = dynamic_cast<gl::GlfwPlatform&>(context_->platform()).window();
+        std::unique_ptr<gl::GlfwPlatform> platform = gl::createGlfwWindowPlatform(p);
+        window_ = platform->window();  // for input and the panel; drawing goes through surface_
+        surface_ = platform.get();
+        context_ = std::make_unique<gl::Context>(std::move(platform));
         renderer_.emplace(*context_);
         renderer_->setMaterial(*slot_.current(), o.latents);
-        timer_.emplace(context_->api());
+        timer_ = GpuTimer(context_->api());
         initImGui();
         windowMs_ = msSince(windowStart);
         if (o.fullscreen) toggleFullscreen();
@@ -119,16 +121,17 @@ private:
     ViewerState state_;
     MaterialSlot slot_;
     std::unique_ptr<gl::Context> context_;
+    gl::Surface* surface_ = nullptr;  // the window's, owned by context_
     GLFWwindow* window_ = nullptr;
-    std::optional<Renderer> renderer_;
-    std::optional<GpuTimer> timer_;
+    std::optional<Renderer> renderer_;  // made once context_ exists
+    GpuTimer timer_;
     std::optional<Shot> drawn_;                 // the shot of the image in the render target
-    std::optional<ProgramSettings> drawnProgram_;
     bool noteShown_ = false;
     int idleFrames_ = 0;
     bool screenshotRequested_ = false;
     bool leftDragging_ = false;
     RollingMedian gpuMs_, frameMs_, drawMs_;
+    Renderer::DrawTimes firstDraw_;  // the parts of the first draw
     double startMs_ = 0, materialMs_ = 0, windowMs_ = 0, firstDrawMs_ = 0, firstFrameMs_ = 0, noteFrameMs_ = 0;
     int windowedPos_[2] = {0, 0}, windowedSize_[2] = {0, 0};
 };
@@ -198,7 +201,7 @@ void Viewer::applyActions(const PanelActions& a) {
     }
     if (a.material && *a.material < state_.materials.size()) selectMaterial(state_.materials[*a.material]);
     if (a.reset) resetView(state_);
-    if (a.vsyncChanged) glfwSwapInterval(state_.vsync ? 1 : 0);
+    if (a.vsyncChanged) surface_->setVsync(state_.vsync);
     if (a.screenshot) screenshotRequested_ = true;
 }
 
@@ -213,7 +216,7 @@ void Viewer::toggleFullscreen() {
     glfwGetWindowPos(window_, &windowedPos_[0], &windowedPos_[1]);
     glfwGetWindowSize(window_, &windowedSize_[0], &windowedSize_[1]);
     glfwSetWindowMonitor(window_, monitor, 0, 0, mode->width, mode->height, mode->refreshRate);
-    glfwSwapInterval(state_.vsync ? 1 : 0);
+    surface_->setVsync(state_.vsync);
 }
 
 void Viewer::saveKeyScreenshot() {
@@ -242,19 +245,22 @@ bool Viewer::drawFrame() {
     try {
         const bool first = !drawn_.has_value() && firstDrawMs_ == 0.0;
         const auto start = Clock::now();
-        timer_->begin();
+        timer_.begin();
         // draw() returns the time of the draw alone; the wall time here also holds the shader
         // generation and compile of a new program (the first frame's cost).
         renderer_->draw(state_.shot);
-        timer_->end();
+        timer_.end();
         const double ms = msSince(start);
-        if (first) firstDrawMs_ = ms;
-        else drawMs_.add(ms);
+        if (first) {
+            firstDrawMs_ = ms;
+            firstDraw_ = renderer_->lastDraw();
+        } else {
+            drawMs_.add(ms);
+        }
         drawn_ = state_.shot;
-        drawnProgram_ = programSettings(state_.shot);
         return true;
     } catch (const std::exception& e) {
-        timer_->end();
+        timer_.end();
         state_.message = e.what();
         state_.messageIsError = true;
         std::fprintf(stderr, "neumip-view: %s\n", e.what());
@@ -293,8 +299,7 @@ int Viewer::run() {
         // timeout lets the panel's own timers, e.g. tooltips, run).
         if (idleFrames_ > 2 && options_.frames == 0) glfwWaitEventsTimeout(0.25);
         else glfwPollEvents();
-        int fbWidth = 0, fbHeight = 0;
-        glfwGetFramebufferSize(window_, &fbWidth, &fbHeight);
+        const auto [fbWidth, fbHeight] = surface_->framebufferSize();
         if (fbWidth <= 0 || fbHeight <= 0) {  // minimised: nothing to draw, sleep until something happens
             glfwWaitEvents();
             continue;
@@ -313,8 +318,8 @@ int Viewer::run() {
         bool drew = false;
         // A new program compiles inside draw() and blocks for a moment: show the last image with a
         // note for one frame first, so the window says what it is doing.
-        if (drawnProgram_ != programSettings(s) && !noteShown_) {
-            drawNote(drawnProgram_ ? "compiling shader ..." : "compiling shader for the first frame ...");
+        if (!renderer_->hasProgram(s) && !noteShown_) {
+            drawNote(drawn_ ? "compiling shader ..." : "compiling shader for the first frame ...");
             noteShown_ = true;
         } else if (mustDraw()) {
             drew = drawFrame();
@@ -342,13 +347,13 @@ int Viewer::run() {
             if (!options_.windowScreenshot.empty())
                 writeImage(options_.windowScreenshot, readWindow(context_->api(), fbWidth, fbHeight));
         }
-        glfwSwapBuffers(window_);
+        surface_->present();
         if (!drew && noteFrameMs_ == 0.0) noteFrameMs_ = millisecondsSinceLaunch();
         if (drew && firstFrameMs_ == 0.0) firstFrameMs_ = millisecondsSinceLaunch();
         if (drew && lastSwapDrew) frameMs_.add(msSince(lastSwap));
         lastSwap = Clock::now();
         lastSwapDrew = drew;
-        while (std::optional<double> gpu = timer_->poll()) gpuMs_.add(*gpu);
+        while (std::optional<double> gpu = timer_.poll()) gpuMs_.add(*gpu);
         if (last) break;
     }
     report();
@@ -360,11 +365,12 @@ void Viewer::report() const {
                  "neumip-view: %s, %s, %s\n"
                  "neumip-view: first frame %.0f ms after launch (process start to viewer %.0f ms, material load %.0f ms, "
                  "window, GL and panel set-up %.0f ms, window with the compiling note at %.0f ms, first draw with "
-                 "shader generation and compile %.0f ms)\n"
+                 "shader generation and compile %.0f ms: source %.0f ms, compile and link %.0f ms, draw with the JIT %.0f ms)\n"
                  "neumip-view: median of the last %zu frames: material pass %.2f ms (GL timer query), draw %.2f ms "
                  "(wall, with glFinish), %.2f ms between frames\n",
                  context_->backendName(), context_->renderer().c_str(), context_->version().c_str(), firstFrameMs_,
-                 startMs_, materialMs_, windowMs_, noteFrameMs_, firstDrawMs_, gpuMs_.size(), gpuMs_.median(), drawMs_.median(), frameMs_.median());
+                 startMs_, materialMs_, windowMs_, noteFrameMs_, firstDrawMs_, firstDraw_.sourceMs,
+                 firstDraw_.compileMs, firstDraw_.drawMs, gpuMs_.size(), gpuMs_.median(), drawMs_.median(), frameMs_.median());
 }
 
 }  // namespace

@@ -26,22 +26,4 @@ struct ViewerState {
     bool messageIsError = false;
 };
 
-// The settings that select a different shader program: when they change, the next frame may
-// compile (the viewer shows a note first). Mirrors the inputs render/shader_source.h lists.
-struct ProgramSettings {
-    std::filesystem::path material;
-    ShotMode mode;
-    std::string mesh;
-    Camera::Type camera;
-    Light::Type light;
-    ShotView view;
-    int latentChannel;
-    bool offset, shadow;
-    bool operator==(const ProgramSettings&) const = default;
-};
-
-inline ProgramSettings programSettings(const Shot& s) {
-    return {s.material, s.mode, s.mesh, s.camera.type, s.light.type, s.view, s.latentChannel, s.offset, s.shadow};
-}
-
 }  // namespace neumip::viewer
