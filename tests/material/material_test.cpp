@@ -114,13 +114,24 @@ TEST(MaterialErrors, BrokenJson) {
     expectLoadError(dir, "material.json", "not valid JSON");
 }
 
+// One edit of a saved material's material.json and the field its error must name.
+struct JsonEdit {
+    const char* name;
+    void (*edit)(json&);
+    const char* field;
+};
+
+// The test material saved under `prefix` + the edit's name, with the edit applied.
+fs::path savedWithEdit(const std::string& prefix, const JsonEdit& e) {
+    const fs::path dir = savedTestMaterial(prefix + e.name);
+    json j = readJson(dir / "material.json");
+    e.edit(j);
+    writeJson(dir / "material.json", j);
+    return dir;
+}
+
 TEST(MaterialErrors, FieldsThatDoNotFit) {
-    struct Case {
-        const char* name;
-        void (*edit)(json&);
-        const char* field;
-    };
-    const Case cases[] = {
+    const JsonEdit cases[] = {
         {"format", [](json& j) { j["format"] = "something-else"; }, "format"},
         {"missing-decoder", [](json& j) { j.erase("decoder"); }, "decoder"},
         {"unknown-head", [](json& j) { j["decoder"]["head"] = "rgb_exp"; }, "decoder.head"},
@@ -138,34 +149,22 @@ TEST(MaterialErrors, FieldsThatDoNotFit) {
         {"offset-inputs", [](json& j) { j["offset"]["channels"] = 3; }, "offset.channels"},
         {"min-cos", [](json& j) { j["offset"]["min_cos"] = 0.0; }, "offset.min_cos"},
     };
-    for (const Case& c : cases) {
+    for (const JsonEdit& c : cases) {
         SCOPED_TRACE(c.name);
-        const fs::path dir = savedTestMaterial(std::string("field-") + c.name);
-        json j = readJson(dir / "material.json");
-        c.edit(j);
-        writeJson(dir / "material.json", j);
-        expectLoadError(dir, "", c.field);
+        expectLoadError(savedWithEdit("field-", c), "", c.field);
     }
 }
 
 // A finite double beyond float range becomes +-infinity as a float: the JSON reader passes it,
 // and the finite checks of the networks (validateMaterial, run by loadMaterial) must refuse it.
 TEST(MaterialErrors, WeightsThatOverflowFloat) {
-    struct Case {
-        const char* name;
-        void (*edit)(json&);
-        const char* field;
-    };
-    const Case cases[] = {
+    const JsonEdit cases[] = {
         {"decoder-weight", [](json& j) { j["decoder"]["network"][1]["weight"][2][3] = 1e300; }, "decoder.network[1].weight"},
         {"offset-bias", [](json& j) { j["offset"]["network"][0]["bias"][0] = -1e300; }, "offset.network[0].bias"},
     };
-    for (const Case& c : cases) {
+    for (const JsonEdit& c : cases) {
         SCOPED_TRACE(c.name);
-        const fs::path dir = savedTestMaterial(std::string("overflow-") + c.name);
-        json j = readJson(dir / "material.json");
-        c.edit(j);
-        writeJson(dir / "material.json", j);
+        const fs::path dir = savedWithEdit("overflow-", c);
         expectLoadError(dir, "material.json", c.field);
         expectLoadError(dir, "material.json", "NaN or infinity");  // the finite check, not the JSON reader
     }

@@ -1,6 +1,7 @@
 // What mouse and keys do to the viewer state (viewer/input.h), without a window.
 #include <gtest/gtest.h>
 
+#include "expect_near.h"
 #include "viewer/input.h"
 #include "viewer/light_mapping.h"
 #include "viewer/orbit_camera.h"
@@ -10,14 +11,8 @@ using namespace neumip::viewer;
 
 namespace {
 
-// Single-precision arithmetic on unit-sized numbers.
-constexpr float kEps = 1e-5f;
-
-void expectNear(glm::vec3 a, glm::vec3 b) {
-    EXPECT_NEAR(a.x, b.x, kEps);
-    EXPECT_NEAR(a.y, b.y, kEps);
-    EXPECT_NEAR(a.z, b.z, kEps);
-}
+using neumip::viewer::testing::expectNear;
+using neumip::viewer::testing::kEps;
 
 ViewerState startState() {
     ViewerState state;

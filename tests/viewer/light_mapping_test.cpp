@@ -4,20 +4,15 @@
 #include <glm/gtc/constants.hpp>
 #include <gtest/gtest.h>
 
+#include "expect_near.h"
 #include "viewer/light_mapping.h"
 
 using namespace neumip::viewer;
 
 namespace {
 
-// Single-precision arithmetic on numbers of order 1: a few ulps.
-constexpr float kEps = 1e-5f;
-
-void expectNear(glm::vec3 a, glm::vec3 b) {
-    EXPECT_NEAR(a.x, b.x, kEps);
-    EXPECT_NEAR(a.y, b.y, kEps);
-    EXPECT_NEAR(a.z, b.z, kEps);
-}
+using neumip::viewer::testing::expectNear;
+using neumip::viewer::testing::kEps;
 
 const glm::vec2 kSquare(600.0f, 600.0f);
 const glm::vec2 kWide(800.0f, 400.0f);

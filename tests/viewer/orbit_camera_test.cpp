@@ -4,6 +4,7 @@
 #include <glm/gtc/constants.hpp>
 #include <gtest/gtest.h>
 
+#include "expect_near.h"
 #include "viewer/orbit_camera.h"
 
 using namespace neumip;
@@ -11,14 +12,8 @@ using namespace neumip::viewer;
 
 namespace {
 
-// Single-precision trigonometry on unit-sized numbers.
-constexpr float kEps = 1e-5f;
-
-void expectNear(glm::vec3 a, glm::vec3 b, float eps = kEps) {
-    EXPECT_NEAR(a.x, b.x, eps);
-    EXPECT_NEAR(a.y, b.y, eps);
-    EXPECT_NEAR(a.z, b.z, eps);
-}
+using neumip::viewer::testing::expectNear;
+using neumip::viewer::testing::kEps;
 
 // Window pixel (origin top left) where `camera` sees `point`.
 glm::vec2 project(const Camera& camera, glm::vec3 point, glm::vec2 viewport) {
