@@ -16,7 +16,7 @@ PACKAGES=(
   # reference renderer and trainer
   libembree-dev libtorch-dev libopenblas0-pthread
   # viewer tests (a virtual display) and training plots
-  xvfb xauth python3-matplotlib
+  xvfb xauth python3-matplotlib python3-openimageio
 )
 
 if [ -z "${NEUMIP_SKIP_APT:-}" ]; then
