@@ -1,5 +1,6 @@
 #include "reference/scene_render.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -150,23 +151,54 @@ Image renderShot(const Shot& shot, const PeriodicScene& scene, const MaterialSou
                  uint64_t key) {
     if (shot.view != ShotView::Radiance) throw std::runtime_error("shot " + shot.name + ": \"view\": the reference renders radiance only");
     if (shot.mode == ShotMode::Flat) return renderFlat(shot, scene, source, o, key);
-    if (shot.mesh != "plane") throw std::runtime_error("shot " + shot.name + ": \"mesh\": the reference renders the plane mesh only");
-    if (shot.uvScale.x != shot.uvScale.y)
-        throw std::runtime_error("shot " + shot.name + ": \"uv_scale\": the reference needs equal scales (a stretched mesostructure has no single depth scale)");
+    const bool sphere = shot.mesh == "sphere";
+    if (shot.mesh != "plane" && !sphere)
+        throw std::runtime_error("shot " + shot.name + ": \"mesh\": the reference renders the plane and the sphere only");
+    // The mesostructure must not be stretched: equal periods per world unit along u and v. On
+    // the plane uv spans [0, 1]² over a 2 x 2 square: equal scales. On the sphere u spans the
+    // equator (2π) and v a meridian (π): su = 2 sv, the period isotropic at the equator.
+    if (!sphere && shot.uvScale.x != shot.uvScale.y)
+        throw std::runtime_error("shot " + shot.name + ": \"uv_scale\": the reference needs equal scales on the plane (a stretched mesostructure has no single depth scale)");
+    if (sphere && shot.uvScale.x != 2.0f * shot.uvScale.y)
+        throw std::runtime_error("shot " + shot.name + ": \"uv_scale\": the reference needs su = 2 sv on the sphere (u spans the equator, 2π, v a meridian, π; other scales stretch the mesostructure, which has no single depth scale then)");
+    // Only the fraction of uv_offset matters (M has period 1); reduced in double precision.
+    const glm::vec2 uvOffset(float(shot.uvOffset.x - std::floor(shot.uvOffset.x)), float(shot.uvOffset.y - std::floor(shot.uvOffset.y)));
     const PlanePatch patch{shot.uvScale.x * 0.5f};
-    const PatchLight light = patchLight(shot.light, patch);
+    PatchLight planeLight = patchLight(shot.light, patch);
+    planeLight.position += glm::vec3(uvOffset, 0.0f);
     const int w = shot.width, h = shot.height;
     const glm::mat4 inverseViewProjection = glm::inverse(shot.camera.projection(float(w) / float(h)) * shot.camera.view());
     auto unproject = [&](float ndcX, float ndcY, float ndcZ) {
         const glm::vec4 p = inverseViewProjection * glm::vec4(ndcX, ndcY, ndcZ, 1.0f);
         return glm::vec3(p) / p.w;
     };
+    // Where a camera ray meets the mesh: false if it misses; else the path's start in the
+    // patch's local frame (periods), its direction there and the light seen from there.
+    struct Entry {
+        glm::vec3 origin, direction;
+        PatchLight light;
+    };
+    auto enterPlane = [&](const glm::vec3& nearPoint, const glm::vec3& d, Entry& e) {
+        if (std::abs(d.y) < 1e-12f) return false;
+        const float t = -nearPoint.y / d.y;
+        if (t <= 0.0f) return false;
+        const glm::vec3 p = nearPoint + t * d;
+        if (std::abs(p.x) > 1.0f || std::abs(p.z) > 1.0f) return false;
+        e.direction = glm::normalize(PlanePatch::toLocalDirection(d));
+        e.origin = patch.toLocalPoint(p) + glm::vec3(uvOffset, 0.0f);
+        e.origin.z = 0.0f;  // on the top plane exactly
+        e.light = planeLight;
+        return true;
+    };
+    auto enterSphere = [&](const glm::vec3& nearPoint, const glm::vec3& d, Entry& e) {
+        return enterUnitSphere(glm::dvec3(nearPoint), glm::dvec3(d), glm::dvec2(shot.uvScale), glm::dvec2(uvOffset), shot.light,
+                               e.origin, e.direction, e.light);
+    };
     Image image(w, h, 4);
     Progress progress("render " + shot.name, uint64_t(h), o.progress);
-    std::atomic<int> nextRow{0};
-    auto work = [&]() {
-        for (int y; (y = nextRow++) < h;) {
-            RayCounter counter;
+    forEachRow(
+        h, o.threads,
+        [&](int y, RayCounter& counter) {
             for (int x = 0; x < w; ++x) {
                 PixelSampler sampler(o.sampler, hashKey(key, uint64_t(x), uint64_t(y)));
                 glm::dvec3 sum(0.0);
@@ -180,31 +212,63 @@ Image renderShot(const Shot& shot, const PeriodicScene& scene, const MaterialSou
                     const float ndcX = 2.0f * px / w - 1.0f, ndcY = 1.0f - 2.0f * py / h;
                     const glm::vec3 nearPoint = unproject(ndcX, ndcY, -1.0f);
                     const glm::vec3 d = glm::normalize(unproject(ndcX, ndcY, 1.0f) - nearPoint);
-                    if (std::abs(d.y) < 1e-12f) continue;
-                    const float t = -nearPoint.y / d.y;
-                    if (t <= 0.0f) continue;
-                    const glm::vec3 p = nearPoint + t * d;
-                    if (std::abs(p.x) > 1.0f || std::abs(p.z) > 1.0f) continue;
+                    Entry e;
+                    if (!(sphere ? enterSphere(nearPoint, d, e) : enterPlane(nearPoint, d, e))) continue;
                     ++onMesh;
-                    const glm::vec3 local = glm::normalize(PlanePatch::toLocalDirection(d));
-                    if (local.z >= 0.0f) continue;  // seen from below: ωo.z <= 0, black
-                    glm::vec3 origin = patch.toLocalPoint(p);
-                    origin.z = 0.0f;  // on the top plane exactly
-                    sum += glm::dvec3(tracePath(scene, source, origin, local, light, o.bounces, sampler, counter));
+                    if (e.direction.z >= 0.0f) continue;  // seen from below: ωo.z <= 0, black
+                    sum += glm::dvec3(tracePath(scene, source, e.origin, e.direction, e.light, o.bounces, sampler, counter));
                 }
                 const glm::dvec3 background = glm::dvec3(shot.background) * double(o.spp - onMesh);
                 for (int c = 0; c < 3; ++c) image.at(x, y, c) = float((sum[c] + background[c]) / o.spp);
                 image.at(x, y, 3) = float(onMesh) / o.spp;
             }
-            progress.advance(1, counter.rays);
-        }
-    };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < std::max(1, o.threads); ++t) pool.emplace_back(work);
-    work();
-    for (auto& t : pool) t.join();
+        },
+        [&](uint64_t rays) { progress.advance(1, rays); });
     progress.finish();
     return image;
+}
+
+bool enterUnitSphere(const glm::dvec3& origin, const glm::dvec3& direction, const glm::dvec2& uvScale, const glm::dvec2& uvOffset,
+                     const Light& light, glm::vec3& localOrigin, glm::vec3& localDirection, PatchLight& patchLight) {
+    // |o + t d|² = 1, d unit: the nearer root in front of the camera.
+    const double b = glm::dot(origin, direction), c = glm::dot(origin, origin) - 1.0;
+    const double discriminant = b * b - c;
+    if (discriminant < 0.0) return false;
+    const double root = std::sqrt(discriminant);
+    double t = -b - root;
+    if (t <= 0.0) t = -b + root;  // camera inside the sphere: it sees the inside (from below)
+    if (t <= 0.0) return false;
+    const glm::dvec3 n = glm::normalize(origin + t * direction);
+    // The mesh's uv and frame (docs/conventions.md, "Local frames"): u = φ/2π, φ from +z toward
+    // +x around y; v = (latitude + π/2)/π; tangent (cos φ, 0, -sin φ), bitangent n × tangent
+    // (north), both defined at the poles.
+    const double phi = std::atan2(n.x, n.z);
+    double u = phi / (2.0 * M_PI);
+    if (u < 0.0) u += 1.0;
+    const double v = (std::asin(std::clamp(n.y, -1.0, 1.0)) + 0.5 * M_PI) / M_PI;
+    const glm::dvec3 x(std::cos(phi), 0.0, -std::sin(phi));
+    const glm::dvec3 y = glm::cross(n, x);
+    auto toLocal = [&](const glm::dvec3& w) { return glm::vec3(float(glm::dot(w, x)), float(glm::dot(w, y)), float(glm::dot(w, n))); };
+    // The patch is laid flat in this frame (locally flat base): the path starts on its top
+    // plane at the texture coordinate uv · uv_scale + uv_offset, reduced to one period.
+    const glm::dvec2 texture = glm::dvec2(u, v) * uvScale + uvOffset;
+    localOrigin = glm::vec3(float(texture.x - std::floor(texture.x)), float(texture.y - std::floor(texture.y)), 0.0f);
+    localDirection = glm::normalize(toLocal(direction));
+    // The light as seen from the surface point: a directional light keeps its irradiance, a
+    // point light gives I / d² from its direction at that point, constant over the path (the
+    // mesostructure's depth is negligible against the light's distance).
+    patchLight = PatchLight();
+    if (light.type == Light::Type::Directional) {
+        patchLight.direction = glm::normalize(toLocal(glm::dvec3(light.direction)));
+        patchLight.intensity = light.intensity;
+    } else {
+        const glm::dvec3 toLight = glm::dvec3(light.position) - n;
+        const double distance = glm::length(toLight);
+        if (!(distance > 0.0)) return true;  // zero intensity: black
+        patchLight.direction = glm::normalize(toLocal(toLight / distance));
+        patchLight.intensity = float(light.intensity / (distance * distance));
+    }
+    return true;
 }
 
 void renderScene(const RenderOptions& o) {

@@ -9,6 +9,7 @@
 #include "imaging/image.h"
 #include "reference/periodic_scene.h"
 #include "reference/sampler.h"
+#include "reference/transport.h"
 #include "scene/scene.h"
 
 namespace neumip::reference {
@@ -34,5 +35,12 @@ Image renderShot(const Shot& shot, const PeriodicScene& scene, const MaterialSou
                  uint64_t shotKey);
 
 void renderScene(const RenderOptions& options);
+
+// The `sphere` mesh: where the world ray origin + t·direction (direction unit) first meets the
+// unit sphere. False if it misses; else the path's start on the patch's top plane (the texture
+// coordinate uv · uvScale + uvOffset of the sphere's own uv, reduced to one period), the ray's
+// direction in the sphere's tangent frame there, and the light seen from that point.
+bool enterUnitSphere(const glm::dvec3& origin, const glm::dvec3& direction, const glm::dvec2& uvScale, const glm::dvec2& uvOffset,
+                     const Light& light, glm::vec3& localOrigin, glm::vec3& localDirection, PatchLight& patchLight);
 
 }  // namespace neumip::reference
