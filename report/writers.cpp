@@ -1,0 +1,280 @@
+#include "report/writers.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+
+#include <fmt/format.h>
+
+#include "imaging/tonemap.h"
+#include "report/shot_level.h"
+
+namespace neumip {
+
+namespace fs = std::filesystem;
+
+std::string csvText(const std::string& t) {
+    if (t.find_first_of(",\"") == std::string::npos) return t;
+    std::string q = "\"";
+    for (char c : t) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + "\"";
+}
+
+std::string csvField(double v) { return std::isfinite(v) ? fmt::format("{:.4f}", v) : ""; }
+
+std::vector<std::string> writePictures(const fs::path& folder, const std::vector<std::unique_ptr<MaterialEntry>>& materials,
+                                       const std::vector<Variant>& variants, const std::vector<Shot>& views,
+                                       const References& references, const std::vector<std::string>& pictureViews) {
+    std::vector<std::string> pictures;
+    fs::create_directories(folder / "images");
+    for (const auto& m : materials) {
+        if (!m->classic) continue;  // the panel's first material, the one trained from its source
+        for (const std::string& name : pictureViews) {
+            const auto at = std::find_if(views.begin(), views.end(), [&](const Shot& s) { return s.name == name; });
+            if (at == views.end()) continue;
+            const size_t k = at - views.begin();
+            std::vector<const Image*> row{&references.views.at(m->panel)[k]};
+            for (const VariantInfo& info : kVariants)
+                if (info.detailed)
+                    if (const Variant* v = findVariant(variants, m.get(), info.kind)) row.push_back(&v->images[k]);
+            const int w = row.front()->width, h = row.front()->height;
+            Image mosaic(w * int(row.size()), h, 3);
+            for (size_t c = 0; c < row.size(); ++c) {
+                const Image shown = toneMap(*row[c], at->exposure);
+                for (int y = 0; y < h; ++y)
+                    for (int x = 0; x < w; ++x)
+                        for (int ch = 0; ch < 3; ++ch) mosaic.at(int(c) * w + x, y, ch) = shown.at(x, y, ch);
+            }
+            const std::string file = fmt::format("images/{}_{}.png", m->panel, name);
+            writeImage(folder / file, mosaic);
+            pictures.push_back(file);
+        }
+    }
+    return pictures;
+}
+
+void writeCsv(const fs::path& file, const ReportResults& results) {
+    const std::vector<Variant>& variants = *results.variants;
+    const std::vector<Shot>& views = *results.views;
+    const auto& noise = results.references->noise;
+    const auto& specialisation = results.specialisation;
+    std::ofstream csv(file);
+    csv << "panel,material,variant,row,view,tilt_deg,texels_per_pixel,level,psnr_linear_db,psnr_srgb_db,ssim,ms_per_frame,cpu_ms_per_frame\n";
+    auto row = [&](const std::string& panel, const std::string& material, const std::string& variant, const std::string& kind,
+                   const std::string& view, double tilt, double rho, double level, const ErrorMeasures& e, double ms, double cpu) {
+        csv << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", csvText(panel), csvText(material), csvText(variant), csvText(kind),
+                           csvText(view), csvField(tilt), csvField(rho),
+                           csvField(level), csvField(e.psnrLinear), csvField(e.psnrSrgb), csvField(e.ssim), csvField(ms), csvField(cpu));
+    };
+    const double nan = std::nan("");
+    for (const Variant& v : variants) {
+        const MaterialEntry& m = *v.material;
+        const double ms = median(v.timing.wall), cpu = median(v.timing.cpu);
+        row(m.panel, m.name, v.name(), "mean", "all views", nan, nan, nan, mean(v.views), ms, cpu);
+        for (size_t k = 0; k < views.size(); ++k) {
+            Shot s = views[k];
+            row(m.panel, m.name, v.name(), "view", s.name, planeTiltDegrees(s), planeTexelsPerPixel(s, m.material.pyramid.resolution),
+                planeShotLevel(s, m.material), v.views[k], nan, nan);
+        }
+        for (size_t l = 0; l < v.levels.size(); ++l)
+            row(m.panel, m.name, v.name(), "level", "flat pairs", nan, std::exp2(double(l)), double(l), v.levels[l], nan, nan);
+    }
+    for (const auto& [panel, n] : noise) {
+        row(panel, "reference", "reference, 2nd seed", "mean", "all views", nan, nan, nan, mean(n), nan, nan);
+        for (size_t k = 0; k < views.size(); ++k) row(panel, "reference", "reference, 2nd seed", "view", views[k].name, planeTiltDegrees(views[k]), nan, nan, n[k], nan, nan);
+    }
+    row("", "", "trivial shader", "floor", "", nan, nan, nan, {nan, nan, nan}, median(results.floor.wall), median(results.floor.cpu));
+    for (const SpecialisationScene& sc : specialisation) {
+        const MaterialEntry& m = *results.specialisationMaterial;
+        row(m.panel, m.name, "general shader", "specialisation", sc.name, nan, nan, nan, {nan, nan, nan}, median(sc.general.wall), median(sc.general.cpu));
+        row(m.panel, m.name, "specialised shader", "specialisation", sc.name, nan, nan, nan, {nan, nan, nan}, median(sc.specialised.wall),
+            median(sc.specialised.cpu));
+    }
+
+}
+
+void writeMarkdown(const fs::path& file, const ReportResults& results) {
+    const auto& materials = *results.materials;
+    const std::vector<Variant>& variants = *results.variants;
+    const std::vector<Shot>& views = *results.views;
+    const std::vector<Shot>& flats = *results.flats;
+    const auto& noise = results.references->noise;
+    const auto& specialisation = results.specialisation;
+    const auto& pictures = results.pictures;
+    const std::string &glName = results.glName, &viewsFile = results.viewsFile, &flatFile = results.flatFile,
+                      &timingView = results.timingView;
+    const ReferenceSettings& ref = results.reference;
+    const int frames = results.timing.frames, timingSize = results.timing.size;
+    const double runSeconds = results.runSeconds;
+    const double floorMs = median(results.floor.wall), floorCpu = median(results.floor.cpu);
+    const double worstAbs = results.precision.worstAbs, worstPsnr = results.precision.worstPsnr;
+    const std::string &worstAbsWhere = results.precision.worstAbsWhere, &worstPsnrWhere = results.precision.worstPsnrWhere;
+    std::ofstream md(file);
+    md << "# Error against run time\n\n"
+       << "Generated by `scripts/make-report.sh` (`neumip-report`, docs/report.md); every number below is in `results.csv`.\n\n"
+       << fmt::format("- GL: {}\n", glName)
+       << fmt::format("- Reference: `neumip-reference render`, {} paths per pixel, {} indirect bounce(s); {} renders made, {} taken from the cache "
+                      "({:.0f} s rendering)\n", ref.spp, ref.bounces, results.referencesRendered, results.referencesReused, results.referenceSeconds)
+       << fmt::format("- Error: {} plane views at {}x{} (`{}`), per-level error on {} flat direction pairs (`{}`)\n", views.size(),
+                      views.front().width, views.front().height, viewsFile, flats.size(), flatFile)
+       << fmt::format("- Run time: median wall-clock ms/frame (glFinish included) over {} interleaved frames at {}², view `{}`, "
+                      "scene constants folded; CPU: process CPU ms/frame (all llvmpipe threads)\n", frames, timingSize, timingView)
+       << fmt::format("- `neumip-report` ran {:.0f} s\n\n", runSeconds)
+       << "![error against run time](error_vs_time.png)\n\n"
+       << "## Variants: mean over the views\n\n"
+       << "PSNR in dB (linear radiance, peak 1; tone-mapped sRGB), SSIM on tone-mapped sRGB; means of the per-view values; "
+          "`worst` is the lowest linear PSNR of any view.\n\n"
+       << "| material | variant | ms/frame | CPU ms | PSNR linear | PSNR sRGB | SSIM | worst view (linear) |\n|---|---|---:|---:|---:|---:|---:|---|\n";
+    for (const Variant& v : variants) {
+        const ErrorMeasures e = mean(v.views);
+        const auto w = std::min_element(v.views.begin(), v.views.end(), [](auto& a, auto& b) { return a.psnrLinear < b.psnrLinear; });
+        md << fmt::format("| {} | {} | {:.1f} | {:.1f} | {:.2f} | {:.2f} | {:.4f} | {:.2f} ({}) |\n", v.material->name, v.name(), median(v.timing.wall),
+                          median(v.timing.cpu), e.psnrLinear, e.psnrSrgb, e.ssim, w->psnrLinear, views[w - v.views.begin()].name);
+    }
+    for (const auto& [panel, n] : noise) {
+        const ErrorMeasures e = mean(n);
+        md << fmt::format("| {} (source) | reference, 2nd seed | | | {:.2f} | {:.2f} | {:.4f} | |\n", panel, e.psnrLinear, e.psnrSrgb, e.ssim);
+    }
+    md << fmt::format("| | trivial shader (floor) | {:.1f} | {:.1f} | | | | |\n\n", floorMs, floorCpu);
+    md << "`reference, 2nd seed` is a second reference render (other seed) measured against the first: the Monte Carlo noise of "
+          "the references. A noise-free perfect method would score about 3 dB higher in linear PSNR than this row.\n\n";
+    md << fmt::format("**Half-float against float latents** (every view and level of every material): largest difference of any pixel "
+                      "{:.3g} (linear radiance, {}); lowest PSNR between the two images {:.1f} dB ({}).\n\n", worstAbs, worstAbsWhere,
+                      worstPsnr, worstPsnrWhere)
+       << "The trainer exports the latents as half floats (`pyramid.exr`, `offset.exr`), so RGBA16F textures hold them exactly and "
+          "the two precisions differ only by what the GL pipeline does with them; 0 means bit-identical images.\n\n";
+
+    if (!specialisation.empty()) {
+        const std::string name = results.specialisationMaterial->name;
+        md << "## Leaving out what a scene does not need: general against specialised shader, per scene\n\n"
+           << fmt::format("`{}` at {}² (flat: {}²), {} interleaved frames; the specialised shader leaves out the offset module when the "
+                          "scene switches it off, the shadow factor when off, the level computation of a flat shot, and folds the plane's "
+                          "frame and fixed light and view directions (docs/rendering.md, \"Specialisation\"). Same images "
+                          "(tests/render/specialisation_test.cpp).\n\n",
+                          name, timingSize, results.specialisationMaterial->material.pyramid.resolution, frames)
+           << "| scene | general ms | specialised ms | saved ms | saved CPU ms | saved % (CPU) |\n|---|---:|---:|---:|---:|---:|\n";
+        for (const SpecialisationScene& sc : specialisation) {
+            const double g = median(sc.general.wall), sp = median(sc.specialised.wall), gc = median(sc.general.cpu), sc2 = median(sc.specialised.cpu);
+            md << fmt::format("| {} | {:.1f} | {:.1f} | {:.1f} | {:.1f} | {:.0f} % |\n", sc.name, g, sp, g - sp, gc - sc2, 100.0 * (gc - sc2) / gc);
+        }
+        md << "\n";
+    }
+
+    // Inside and outside the directions the materials were trained on: the decoder extrapolates
+    // outside, the classic baseline does not care.
+    {
+        // The first material's dataset stands for the shipped ones; 0.95 is neumip-reference's default.
+        const std::optional<double> firstRadius = trainingDiskRadius(materials.front()->material);
+        const double radius = firstRadius.value_or(0.95);
+        const std::string radiusFrom = firstRadius ? materials.front()->material.training["dataset"].get<std::string>()
+                                                   : "the default of `neumip-reference dataset`";
+        std::string otherRanges;
+        for (const auto& m : materials) {
+            const std::optional<double> r = trainingDiskRadius(m->material);
+            if (r && std::abs(*r - radius) > 1e-9) otherRanges += fmt::format(" `{}` was trained on |xy| ≤ {:g}.", m->name, *r);
+        }
+        auto diskRadius = [](glm::vec3 d) {  // |xy| in the plane's local frame (its normal is +y)
+            d = glm::normalize(d);
+            return std::sqrt(std::max(0.0f, 1.0f - d.y * d.y));
+        };
+        std::vector<bool> inside;
+        std::string outsideNames;
+        for (const Shot& v : views) {
+            const bool in = diskRadius(v.light.direction) <= radius + 1e-6 && diskRadius(v.camera.position - v.camera.target) <= radius + 1e-6;
+            inside.push_back(in);
+            if (!in) outsideNames += (outsideNames.empty() ? "" : ", ") + v.name;
+        }
+        md << "## Inside and outside the training directions\n\n"
+           << fmt::format("Mean linear PSNR (dB) over the views whose ωi and ωo both lie inside the shipped datasets' direction disk "
+                          "(|xy| ≤ {:g}, i.e. at least {:.0f}° above the horizon; from {}) and over the others ({}), where a decoder "
+                          "trained on that disk extrapolates.{}\n\n",
+                          radius, std::asin(std::sqrt(1.0 - radius * radius)) * 180.0 / M_PI, radiusFrom, outsideNames, otherRanges)
+           << "| material | variant | inside: linear | inside: sRGB | outside: linear | outside: sRGB |\n|---|---|---:|---:|---:|---:|\n";
+        for (const Variant& v : variants) {
+            if (variantInfo(v.kind).sameImagesAsNeuMip) continue;
+            std::vector<ErrorMeasures> in, out;
+            for (size_t k = 0; k < views.size(); ++k) (inside[k] ? in : out).push_back(v.views[k]);
+            const ErrorMeasures a = mean(in), b = mean(out);
+            md << fmt::format("| {} | {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} |\n", v.material->name, v.name(), a.psnrLinear, a.psnrSrgb,
+                              b.psnrLinear, b.psnrSrgb);
+        }
+        md << "\n";
+    }
+
+    // Sizes: each size variant beside the shipped material of its source.
+    if (std::any_of(materials.begin(), materials.end(), [](auto& m) { return m->sizeVariant; })) {
+        md << "## Model sizes (same data, seed and 10-minute budget; one size changed)\n\n"
+           << "| material | latent channels | RGBA fetches per lookup | network width | decoder multiply-adds | offset multiply-adds "
+              "| ms/frame | CPU ms | PSNR linear | PSNR sRGB | SSIM | level 0 / 3 / 7 (flat, linear) |\n"
+           << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
+        for (const Variant& v : variants) {
+            if (v.kind != VariantKind::NeuMip) continue;
+            const Material& mat = v.material->material;
+            const bool panelHasSizes = std::any_of(materials.begin(), materials.end(),
+                                                   [&](auto& o) { return o->sizeVariant && o->panel == v.material->panel; });
+            if (!panelHasSizes || (!v.material->sizeVariant && v.material->name != v.material->panel)) continue;
+            const ErrorMeasures e = mean(v.views);
+            auto level = [&](size_t l) { return l < v.levels.size() ? fmt::format("{:.2f}", v.levels[l].psnrLinear) : std::string("–"); };
+            md << fmt::format("| {} | {} | {} | {} | {} | {} | {:.1f} | {:.1f} | {:.2f} | {:.2f} | {:.4f} | {} / {} / {} |\n", mat.name,
+                              mat.pyramid.channels, (mat.pyramid.channels + 3) / 4,
+                              mat.decoder.layers.size() > 1 ? mat.decoder.layers.front().outputs : 0, mat.decoder.multiplyAdds(),
+                              mat.offset ? mat.offset->network.multiplyAdds() : 0, median(v.timing.wall), median(v.timing.cpu), e.psnrLinear,
+                              e.psnrSrgb, e.ssim, level(0), level(3), level(7));
+        }
+        md << "\n";
+    }
+
+    md << "## Pictures\n\nEach: reference | NeuMIP | offset off | classic POM (tone-mapped at the view's exposure). `tilt45_L45` lies "
+          "inside the training directions, `top_l0_L12` (light 12° above the horizon) outside.\n\n";
+    for (const std::string& file : pictures) md << fmt::format("`{}`\n\n![{}]({})\n\n", file, file, file);
+
+    // The per-view and per-level tables: the shipped materials' full model, offset off and the
+    // classic baseline (the size variants are in the variant table and the plot).
+    auto detailed = [](const Variant& v) {
+        return !v.material->sizeVariant && variantInfo(v.kind).detailed;
+    };
+    auto columnName = [](const Variant& v) { return v.material->name + (v.kind == VariantKind::NeuMip ? "" : " (" + v.name() + ")"); };
+    md << "## Per view: linear PSNR (dB) of the full model, the model without offset, the classic baseline and the reference noise\n\n";
+    md << "| view | tilt ° | texels/pixel | GL level |";
+    for (const Variant& v : variants)
+        if (detailed(v)) md << " " << columnName(v) << " |";
+    for (const auto& [panel, n] : noise) md << " " << panel << " 2nd seed |";
+    md << "\n|---|---:|---:|---:|";
+    for (const Variant& v : variants)
+        if (detailed(v)) md << "---:|";
+    for (size_t k = 0; k < noise.size(); ++k) md << "---:|";
+    md << "\n";
+    const Material& first = materials.front()->material;
+    for (size_t k = 0; k < views.size(); ++k) {
+        md << fmt::format("| {} | {:.0f} | {:.3g} | {:.2f} |", views[k].name, planeTiltDegrees(views[k]),
+                          planeTexelsPerPixel(views[k], first.pyramid.resolution), planeShotLevel(views[k], first));
+        for (const Variant& v : variants)
+            if (detailed(v)) md << fmt::format(" {:.2f} |", v.views[k].psnrLinear);
+        for (const auto& [panel, n] : noise) md << fmt::format(" {:.2f} |", n[k].psnrLinear);
+        md << "\n";
+    }
+    md << fmt::format("\n(texels/pixel and level for a {}-texel pyramid of {} levels; every shipped material has that size.)\n\n",
+                      first.pyramid.resolution, first.pyramid.levelCount());
+
+    md << "## Per pyramid level: flat renders against the blurred σ0 reference, linear PSNR (dB), mean over the pairs\n\n";
+    md << "| level | σ (texels) |";
+    size_t maxLevels = 0;
+    for (const Variant& v : variants)
+        if (detailed(v)) {
+            md << " " << columnName(v) << " |";
+            maxLevels = std::max(maxLevels, v.levels.size());
+        }
+    md << "\n|---:|---:|";
+    for (const Variant& v : variants)
+        if (detailed(v)) md << "---:|";
+    md << "\n";
+    for (size_t l = 0; l < maxLevels; ++l) {
+        md << fmt::format("| {} | {:g} |", l, first.baseRadius * std::exp2(double(l)));
+        for (const Variant& v : variants)
+            if (detailed(v)) md << (l < v.levels.size() ? fmt::format(" {:.2f} |", v.levels[l].psnrLinear) : " |");
+        md << "\n";
+    }
+    md << "\n";
+}
+
+}  // namespace neumip
