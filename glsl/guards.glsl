@@ -1,5 +1,5 @@
 // Numeric guards, one named function each; model/guards.h holds the same, with the reasons.
-const float kMaxLogRadiance = 20.0;
+// kMaxLogRadiance comes before this file, generated from material/layout.h.
 
 float boundedExp(float x) { return exp(min(x, kMaxLogRadiance)); }
 vec3 boundedExp(vec3 x) { return exp(min(x, vec3(kMaxLogRadiance))); }
@@ -20,6 +20,13 @@ vec3 finiteOrZero(vec3 c) {
 // grazing angles the march would leave for infinity, so the cosine is held at 0.05 (a travel of at
 // most 20 H per unit depth).
 float parallaxCosine(float cosTheta) { return max(cosTheta, 0.05); }
+
+// normalize(ωi + ωo), as model/guards.h's halfVector.
+vec3 halfVector(vec3 wi, vec3 wo) {
+    vec3 h = wi + wo;
+    float l = length(h);
+    return l > 1e-8 ? h / l : vec3(0.0, 0.0, 1.0);
+}
 
 // Unit vector along v; the up vector when v has no direction (a mip texel whose normals cancel).
 vec3 safeNormalize(vec3 v) {

@@ -17,9 +17,6 @@ int Mlp::multiplyAdds() const {
     return n;
 }
 
-const char* headName(Head head) { return head == Head::YuvExpShadow ? "yuv_exp_shadow" : "rgb"; }
-int headOutputs(Head head) { return head == Head::YuvExpShadow ? 6 : 3; }
-
 namespace {
 
 // Field access that names the file and the JSON path of whatever is wrong.
@@ -34,6 +31,15 @@ struct Fields {
         auto it = object.find(key);
         if (it == object.end()) fail(path, "missing");
         return *it;
+    }
+    // Refuses keys the format does not have (a misspelt key would otherwise be ignored).
+    void onlyKeys(const json& object, const std::string& parent, std::initializer_list<const char*> known) const {
+        if (!object.is_object()) fail(parent, "must be an object");
+        for (auto it = object.begin(); it != object.end(); ++it) {
+            bool found = false;
+            for (const char* k : known) found = found || it.key() == k;
+            if (!found) fail(parent.empty() ? it.key() : parent + "." + it.key(), "unknown key");
+        }
     }
     int integer(const json& object, const std::string& parent, const char* key) const {
         const json& v = get(object, parent, key);
@@ -105,7 +111,8 @@ LatentPyramid readPyramid(const fs::path& folder, const json& desc, const std::s
     if (!isPowerOfTwo(p.resolution)) f.fail(key + ".resolution", fmt::format("{} is not a power of two", p.resolution));
     if (levels < 1 || (p.resolution >> (levels - 1)) < 1)
         f.fail(key + ".levels", fmt::format("{} levels do not fit resolution {}", levels, p.resolution));
-    if (p.channels < 1 || p.channels > 16) f.fail(key + ".channels", fmt::format("{} is not in 1..16", p.channels));
+    if (p.channels < 1 || p.channels > layout::kMaxLatentChannels)
+        f.fail(key + ".channels", fmt::format("{} is not in 1..{}", p.channels, layout::kMaxLatentChannels));
     std::vector<Texture> mips = readMipmappedExr(file);
     if (int(mips.size()) < levels)
         throw MaterialError(fmt::format("{}: has {} MIP levels, field \"{}.levels\" says {}", file.string(), mips.size(), key, levels));
@@ -146,18 +153,25 @@ void validateMaterial(const Material& m, const std::string& where) {
     };
     if (!(m.baseRadius > 0.0f) || !std::isfinite(m.baseRadius)) fail("base_radius", "must be a positive finite number");
     const int c = m.pyramid.channels;
-    if (m.decoder.inputs() != c + 4)
-        fail("decoder.network[0].weight", fmt::format("takes {} inputs, the decoder needs 4 directions + {} channels = {}",
-                                                      m.decoder.inputs(), c, c + 4));
-    if (m.decoder.outputs() != headOutputs(m.head))
-        fail("decoder.network", fmt::format("gives {} outputs, head \"{}\" needs {}", m.decoder.outputs(), headName(m.head),
-                                            headOutputs(m.head)));
+    if (c < 1 || c > layout::kMaxLatentChannels)
+        fail("pyramid.channels", fmt::format("{} is not in 1..{}", c, layout::kMaxLatentChannels));
+    const int directions = m.decoderLayout.directionValues();
+    if (directions == 0) fail("decoder.inputs", "names no direction");
+    if (m.decoder.inputs() != m.decoderLayout.inputs(c))
+        fail("decoder.network[0].weight", fmt::format("takes {} inputs, the decoder needs {} direction values + {} channels = {}",
+                                                      m.decoder.inputs(), directions, c, m.decoderLayout.inputs(c)));
+    if (m.decoder.outputs() != layout::headOutputs(m.head))
+        fail("decoder.network", fmt::format("gives {} outputs, head \"{}\" needs {}", m.decoder.outputs(),
+                                            layout::headName(m.head), layout::headOutputs(m.head)));
     if (m.offset) {
-        if (m.offset->network.inputs() != m.offset->texture.channels + 2)
-            fail("offset.network[0].weight", fmt::format("takes {} inputs, the offset module needs {} channels + 2 = {}",
-                                                         m.offset->network.inputs(), m.offset->texture.channels,
-                                                         m.offset->texture.channels + 2));
-        if (m.offset->network.outputs() != 1)
+        const int c_off = m.offset->texture.channels;
+        if (c_off < 1 || c_off > layout::kMaxLatentChannels)
+            fail("offset.channels", fmt::format("{} is not in 1..{}", c_off, layout::kMaxLatentChannels));
+        if (m.offset->network.inputs() != c_off + layout::kOffsetDirectionValues)
+            fail("offset.network[0].weight", fmt::format("takes {} inputs, the offset module needs {} channels + {} = {}",
+                                                         m.offset->network.inputs(), c_off, layout::kOffsetDirectionValues,
+                                                         c_off + layout::kOffsetDirectionValues));
+        if (m.offset->network.outputs() != layout::kOffsetOutputs)
             fail("offset.network", fmt::format("gives {} outputs, the ray depth is 1", m.offset->network.outputs()));
         if (!(m.offset->minCos > 0.0f && m.offset->minCos <= 1.0f)) fail("offset.min_cos", "must be in (0, 1]");
     }
@@ -186,7 +200,11 @@ Material loadMaterial(const fs::path& folder) {
     }
     const Fields f{file.string()};
     if (f.string(j, "", "format") != "neumip-material") f.fail("format", "must be \"neumip-material\"");
-    if (f.integer(j, "", "version") != 1) f.fail("version", "only version 1 is supported");
+    const int version = f.integer(j, "", "version");
+    if (version < 1 || version > kMaterialVersion)
+        f.fail("version", fmt::format("{} is not supported (1..{})", version, kMaterialVersion));
+    f.onlyKeys(j, "", {"format", "version", "name", "description", "base_radius", "pyramid", "offset", "decoder", "training"});
+    f.onlyKeys(f.get(j, "", "pyramid"), "pyramid", {"file", "resolution", "levels", "channels"});
 
     Material m;
     m.folder = folder;
@@ -197,6 +215,7 @@ Material loadMaterial(const fs::path& folder) {
 
     const json& offset = f.get(j, "", "offset");
     if (!offset.is_null()) {
+        f.onlyKeys(offset, "offset", {"file", "resolution", "levels", "channels", "min_cos", "network"});
         OffsetModule o;
         o.texture = readPyramid(folder, offset, "offset", f);
         o.minCos = f.number(offset, "offset", "min_cos");
@@ -206,9 +225,26 @@ Material loadMaterial(const fs::path& folder) {
     const json& decoder = f.get(j, "", "decoder");
     m.decoder = f.network(f.get(decoder, "decoder", "network"), "decoder.network");
     const std::string head = f.string(decoder, "decoder", "head");
-    if (head == "yuv_exp_shadow") m.head = Head::YuvExpShadow;
-    else if (head == "rgb") m.head = Head::Rgb;
-    else f.fail("decoder.head", fmt::format("unknown head \"{}\" (known: yuv_exp_shadow, rgb)", head));
+    if (!layout::parseHead(head, m.head))
+        f.fail("decoder.head", fmt::format("unknown head \"{}\" (known: yuv_exp_shadow, rgb)", head));
+    if (version == 1) {
+        f.onlyKeys(decoder, "decoder", {"network", "head"});
+    } else {
+        // Version 2 declares the decoder's direction inputs and whether the cosine is factored out.
+        f.onlyKeys(decoder, "decoder", {"network", "head", "inputs", "cosine_factored"});
+        const json& inputs = f.get(decoder, "decoder", "inputs");
+        if (!inputs.is_array()) f.fail("decoder.inputs", "must be a list of direction names (wi, wo, half)");
+        m.decoderLayout.directions.clear();
+        for (size_t k = 0; k < inputs.size(); ++k) {
+            DirectionInput d;
+            if (!inputs[k].is_string() || !layout::parseDirectionInput(inputs[k].get<std::string>(), d))
+                f.fail(fmt::format("decoder.inputs[{}]", k), "must be \"wi\", \"wo\" or \"half\"");
+            m.decoderLayout.directions.push_back(d);
+        }
+        const json& factored = f.get(decoder, "decoder", "cosine_factored");
+        if (!factored.is_boolean()) f.fail("decoder.cosine_factored", "must be true or false");
+        m.decoderLayout.cosineFactored = factored.get<bool>();
+    }
     if (j.contains("training")) m.training = j["training"];
     validateMaterial(m, file.string());
     return m;
@@ -226,7 +262,7 @@ LatentPyramid buildMipChain(const Texture& level0, int levels) {
 void saveMaterial(const Material& m, const fs::path& folder, bool half) {
     validateMaterial(m, folder.string());
     fs::create_directories(folder);
-    json j = {{"format", "neumip-material"}, {"version", 1}, {"name", m.name}};
+    json j = {{"format", "neumip-material"}, {"version", kMaterialVersion}, {"name", m.name}};
     if (!m.description.empty()) j["description"] = m.description;
     j["base_radius"] = m.baseRadius;
     j["pyramid"] = {{"file", "pyramid.exr"}, {"resolution", m.pyramid.resolution}, {"levels", m.pyramid.levelCount()},
@@ -244,7 +280,12 @@ void saveMaterial(const Material& m, const fs::path& folder, bool half) {
         j["offset"] = nullptr;
         fs::remove(folder / "offset.exr");
     }
-    j["decoder"] = {{"network", networkJson(m.decoder)}, {"head", headName(m.head)}};
+    json inputs = json::array();
+    for (DirectionInput d : m.decoderLayout.directions) inputs.push_back(layout::directionInputName(d));
+    j["decoder"] = {{"network", networkJson(m.decoder)},
+                    {"head", layout::headName(m.head)},
+                    {"inputs", inputs},
+                    {"cosine_factored", m.decoderLayout.cosineFactored}};
     if (!m.training.is_null()) j["training"] = m.training;
     std::ofstream(folder / "material.json") << j.dump(1) << "\n";
 }

@@ -9,7 +9,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "material/layout.h"
+
 namespace neumip {
+
+// Version 2 adds decoder.inputs and decoder.cosine_factored; version 1 files mean
+// ["wi", "wo"] and false, and still load.
+inline constexpr int kMaterialVersion = 2;
 
 struct MaterialError : std::runtime_error {
     using std::runtime_error::runtime_error;
@@ -50,10 +56,6 @@ struct Mlp {
     int multiplyAdds() const;
 };
 
-enum class Head { YuvExpShadow, Rgb };
-const char* headName(Head head);
-int headOutputs(Head head);
-
 struct OffsetModule {
     LatentPyramid texture;   // level 0 trained, coarser levels by buildMipChain
     float minCos = 0.6f;     // the 0.6 of H: u' = u + r (ωo.x, ωo.y) / max(ωo.z, min_cos)
@@ -66,7 +68,8 @@ struct Material {
     float baseRadius = 0.5f;  // σ0 in level-0 texels
     LatentPyramid pyramid;
     std::optional<OffsetModule> offset;
-    Mlp decoder;              // [ωi.x, ωi.y, ωo.x, ωo.y, v_0 .. v_{c-1}] -> head inputs
+    Mlp decoder;              // [directions of decoderLayout, v_0 .. v_{c-1}] -> head inputs
+    DecoderLayout decoderLayout;
     Head head = Head::YuvExpShadow;
     nlohmann::json training;  // provenance, null when absent
     std::filesystem::path folder;  // where it was loaded from (empty if built in memory)

@@ -78,11 +78,14 @@ Material makeTestMaterial(const TestMaterialOptions& o) {
         OffsetModule off;
         off.texture = buildMipChain(periodicPattern(o.resolution, o.channels, 0, random), o.levels);
         // Small depths (a few hundredths of a period), like trained materials.
-        off.network = randomMlp(widths(o.channels + 2, o.hidden, o.hiddenLayers, 1), 0.03f, random);
+        off.network = randomMlp(widths(o.channels + layout::kOffsetDirectionValues, o.hidden, o.hiddenLayers,
+                                       layout::kOffsetOutputs), 0.03f, random);
         off.network.layers.back().bias[0] = -0.02f;
         m.offset = std::move(off);
     }
-    m.decoder = randomMlp(widths(o.channels + 4, o.hidden, o.hiddenLayers, 6), 0.3f, random);
+    m.decoderLayout = o.decoderLayout;
+    m.decoder = randomMlp(widths(o.decoderLayout.inputs(o.channels), o.hidden, o.hiddenLayers,
+                                 layout::headOutputs(Head::YuvExpShadow)), 0.3f, random);
     m.decoder.layers.back().bias[0] = 0.4f;  // Y: exp(0.4) - 1 ≈ 0.5, a mid-grey material
     m.head = Head::YuvExpShadow;
     return m;

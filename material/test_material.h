@@ -15,6 +15,7 @@ struct TestMaterialOptions {
     int hidden = 25;      // width of the hidden layers
     int hiddenLayers = 3; // 4 linear layers in all, as in the paper
     uint32_t seed = 1;
+    DecoderLayout decoderLayout;  // the decoder's direction inputs and cosine factor
 };
 
 // Latents are smooth periodic patterns (sums of sines with integer frequencies, so they tile)

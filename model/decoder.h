@@ -1,14 +1,18 @@
 #pragma once
 // The decoder F and its output head (NEUMIP.md §5).
+#include <vector>
+
 #include <glm/glm.hpp>
 
 #include "material/material.h"
 
 namespace neumip {
 
-// rgb = max(0, (exp(A y[0..2]) - 1) (0.1 + sigmoid(y[3..5]))), A the YUV -> RGB matrix; with
-// `shadow` false the factor (0.1 + sigmoid) is 1. "rgb": the three outputs as they are.
+// The head of material/layout.h; with `shadow` false the factor (kShadowFloor + sigmoid) is 1.
 glm::vec3 applyHead(Head head, const float* y, bool shadow);
+// The decoder's direction inputs in the layout's order (2 values each) appended to `out`.
+void appendDirectionInputs(const DecoderLayout& layout, glm::vec3 wi, glm::vec3 wo, std::vector<float>& out);
+// M: the head's output, times cos θi when the layout factors the cosine out.
 glm::vec3 decode(const Material& material, const float* latent, glm::vec3 wi, glm::vec3 wo, bool shadow);
 
 }  // namespace neumip

@@ -1,8 +1,10 @@
 #include "model/evaluate.h"
 
 #include <algorithm>
+
 #include <cmath>
 
+#include "material/layout.h"
 #include "model/decoder.h"
 #include "model/guards.h"
 #include "model/offset.h"
@@ -20,7 +22,7 @@ glm::vec3 evaluateAtLevel(const Material& m, glm::vec2 uv, float level, glm::vec
         const float offsetLevel = std::clamp(level, 0.0f, float(m.offset->texture.levelCount() - 1));
         lookup = offsetUv(*m.offset, uv, offsetLevel, wo);
     }
-    float latent[16];
+    float latent[layout::kMaxLatentChannels];
     samplePyramid(m.pyramid, lookup, level, latent);
     return finiteOrZero(decode(m, latent, wi, wo, options.shadow));
 }

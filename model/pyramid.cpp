@@ -1,6 +1,9 @@
 #include "model/pyramid.h"
 
+#include "material/layout.h"
+
 #include <algorithm>
+
 #include <cmath>
 
 namespace neumip {
@@ -31,7 +34,7 @@ void samplePyramid(const LatentPyramid& p, glm::vec2 uv, float level, float* out
     const float t = l - float(s0);
     sampleBilinear(p.levels[s0], uv, out);
     if (t == 0.0f) return;
-    float upper[16];
+    float upper[layout::kMaxLatentChannels];
     sampleBilinear(p.levels[s1], uv, upper);
     for (int c = 0; c < p.channels; ++c) out[c] = (1 - t) * out[c] + t * upper[c];
 }

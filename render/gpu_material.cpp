@@ -4,7 +4,7 @@ namespace neumip {
 
 GpuLatents uploadLatents(const gl::Api& gl, const LatentPyramid& p, LatentPrecision precision) {
     GpuLatents out;
-    const int textures = (p.channels + 3) / 4;
+    const int textures = layout::rgbaTextures(p.channels);
     for (int k = 0; k < textures; ++k) {
         gl::Texture2D t(gl);
         t.allocate(precision == LatentPrecision::Half ? GL_RGBA16F : GL_RGBA32F, p.resolution, p.resolution, p.levelCount());

@@ -48,8 +48,43 @@ namespace {
 
 std::vector<std::string> latentInputs(const std::string& array, int channels) {
     std::vector<std::string> names;
-    for (int c = 0; c < channels; ++c) names.push_back(fmt::format("{}[{}].{}", array, c / 4, "xyzw"[c % 4]));
+    for (int c = 0; c < channels; ++c)
+        names.push_back(fmt::format("{}[{}].{}", array, c / layout::kChannelsPerTexture,
+                                    "xyzw"[c % layout::kChannelsPerTexture]));
     return names;
+}
+
+// The model's constants (material/layout.h) as GLSL, before guards.glsl, which uses them; the
+// YUV -> RGB product is spelled out term by term, leaving out zero coefficients.
+std::string modelConstantsGlsl() {
+    std::string code = fmt::format("const float kMaxLogRadiance = {};\nconst float kShadowFloor = {};\n",
+                                   glslFloat(layout::kMaxLogRadiance), glslFloat(layout::kShadowFloor));
+    const char* yuv[3] = {"Y", "U", "V"};
+    std::string rows;
+    for (int k = 0; k < 3; ++k) {
+        std::string sum;
+        for (int c = 0; c < 3; ++c) {
+            const float a = layout::kYuvToRgb[k][c];
+            if (a == 0.0f) continue;
+            const std::string term = a == 1.0f || a == -1.0f ? yuv[c] : glslFloat(std::abs(a)) + " * " + yuv[c];
+            sum += sum.empty() ? (a < 0.0f ? "-" : "") + term : (a < 0.0f ? " - " : " + ") + term;
+        }
+        rows += (k ? ", " : "") + sum;
+    }
+    return code + fmt::format("vec3 yuvToRgb(float Y, float U, float V) {{ return vec3({}); }}\n", rows);
+}
+
+std::string guardsGlsl() { return modelConstantsGlsl() + glsl::guards; }
+
+// GLSL expressions of the decoder's direction inputs, in the layout's order.
+std::vector<std::string> directionInputs(const DecoderLayout& layout) {
+    std::vector<std::string> in;
+    for (DirectionInput d : layout.directions) {
+        const std::string w = d == DirectionInput::Wi ? "wi" : d == DirectionInput::Wo ? "wo" : "halfVector(wi, wo)";
+        in.push_back(w + ".x");
+        in.push_back(w + ".y");
+    }
+    return in;
 }
 
 // Samplers prefix0 .. prefix{n-1} and `function`(uv, level, out vec4 v[arraySize]) reading each
@@ -116,7 +151,7 @@ void addPassStages(ShaderSources& s, const std::string& header, const Shot& shot
     s.vertex = "#version 330 core\n" + std::string(glsl::fullscreen_vert);
     if (shot.mode == ShotMode::Flat) return;
     s.surfaceVertex = "#version 330 core\n" + std::string(glsl::mesh_vert);
-    s.surfaceFragment = header + glsl::guards + glsl::frame + glsl::pyramid + glsl::surface_frag;
+    s.surfaceFragment = header + guardsGlsl() + glsl::frame + glsl::pyramid + glsl::surface_frag;
 }
 
 }  // namespace
@@ -128,34 +163,35 @@ ShaderSources generateShaders(const Material& m, const Shot& shot, const ShaderO
     std::string h = sceneHeader(m.pyramid.resolution, m.pyramid.levelCount(), m.baseRadius, shot, options);
     auto define = [&h](const char* name, const std::string& value) { h += fmt::format("#define {} {}\n", name, value); };
     define("LATENT_CHANNEL", std::to_string(std::min(shot.latentChannel, m.pyramid.channels - 1)));
-    define("LATENT_TEXTURES", std::to_string((m.pyramid.channels + 3) / 4));
-    define("HEAD_OUTPUTS", std::to_string(headOutputs(m.head)));
+    define("LATENT_TEXTURES", std::to_string(layout::rgbaTextures(m.pyramid.channels)));
+    define("HEAD_OUTPUTS", std::to_string(layout::headOutputs(m.head)));
+    define("COSINE_FACTORED", m.decoderLayout.cosineFactored ? "1" : "0");
     define("HEAD_YUV_EXP_SHADOW", m.head == Head::YuvExpShadow ? "1" : "0");
     define("HAS_OFFSET", hasOffset ? "1" : "0");
     define("OFFSET_ENABLED", general ? "uOffsetEnabled" : "true");
 
     std::string f = h;
-    f += glsl::guards;
+    f += guardsGlsl();
     f += glsl::frame;
     f += glsl::pyramid;
-    f += textureSetGlsl("uPyramid", (m.pyramid.channels + 3) / 4, "samplePyramid", "LATENT_TEXTURES");
+    f += textureSetGlsl("uPyramid", layout::rgbaTextures(m.pyramid.channels), "samplePyramid", "LATENT_TEXTURES");
     if (hasOffset) {
         const OffsetModule& off = *m.offset;
         f += fmt::format("#define OFFSET_TEXTURES {}\n#define OFFSET_LEVELS {}\n#define OFFSET_MIN_COS {}\n",
-                         (off.texture.channels + 3) / 4, off.texture.levelCount(), glslFloat(off.minCos));
+                         layout::rgbaTextures(off.texture.channels), off.texture.levelCount(), glslFloat(off.minCos));
         std::vector<std::string> in = latentInputs("t", off.texture.channels);
         in.insert(in.end(), {"wo.x", "wo.y"});
         f += generateNetwork(off.network, "float offsetNetwork(vec4 t[OFFSET_TEXTURES], vec2 wo)", in, {"float r ="},
                              "    return r;\n");
-        f += textureSetGlsl("uOffset", (off.texture.channels + 3) / 4, "sampleOffsetTexture", "OFFSET_TEXTURES");
+        f += textureSetGlsl("uOffset", layout::rgbaTextures(off.texture.channels), "sampleOffsetTexture", "OFFSET_TEXTURES");
         f += glsl::offset;
     }
-    std::vector<std::string> in{"wi.x", "wi.y", "wo.x", "wo.y"};
+    std::vector<std::string> in = directionInputs(m.decoderLayout);
     const std::vector<std::string> latents = latentInputs("v", m.pyramid.channels);
     in.insert(in.end(), latents.begin(), latents.end());
     std::vector<std::string> outputs;
     for (int k = 0; k < m.decoder.outputs(); ++k) outputs.push_back(fmt::format("y[{}] =", k));
-    f += generateNetwork(m.decoder, "void decoderNetwork(vec2 wi, vec2 wo, vec4 v[LATENT_TEXTURES], out float y[HEAD_OUTPUTS])",
+    f += generateNetwork(m.decoder, "void decoderNetwork(vec3 wi, vec3 wo, vec4 v[LATENT_TEXTURES], out float y[HEAD_OUTPUTS])",
                          in, outputs);
     f += glsl::decoder;
     f += glsl::pass_inputs;
@@ -169,12 +205,12 @@ ShaderSources generateShaders(const Material& m, const Shot& shot, const ShaderO
 
 ShaderSources generateClassicShaders(const ClassicMaterial& m, const Shot& shot, const ShaderOptions& options) {
     std::string h = sceneHeader(m.maps.resolution, m.maps.levelCount(), m.baseRadius, shot, options);
-    h += fmt::format("#define LATENT_TEXTURES {}\n", (m.maps.channels + 3) / 4);
+    h += fmt::format("#define LATENT_TEXTURES {}\n", layout::rgbaTextures(m.maps.channels));
     h += fmt::format("#define POM_DEPTH {}\n#define POM_MIN_STEPS {}\n#define POM_MAX_STEPS {}\n", glslFloat(m.depth),
                      kClassicMinSteps, kClassicMaxSteps);
     ShaderSources s;
-    s.fragment = h + glsl::guards + glsl::frame + glsl::pyramid +
-                 textureSetGlsl("uPyramid", (m.maps.channels + 3) / 4, "samplePyramid", "LATENT_TEXTURES") + glsl::brdf +
+    s.fragment = h + guardsGlsl() + glsl::frame + glsl::pyramid +
+                 textureSetGlsl("uPyramid", layout::rgbaTextures(m.maps.channels), "samplePyramid", "LATENT_TEXTURES") + glsl::brdf +
                  glsl::pass_inputs + glsl::classic_frag;
     addPassStages(s, h, shot);
     return s;

@@ -66,6 +66,43 @@ TEST(GlVsCpu, FlatShotsMatchAtEveryLevelAndDirection) {
     }
 }
 
+TEST(GlVsCpu, DeclaredDecoderInputsAndFactoredCosineMatch) {
+    // A version-2 layout: the half vector before ωi and ωo, the cosine factored out. Grazing
+    // lights included, where the factor matters most.
+    TestMaterialOptions o;
+    o.decoderLayout.directions = {DirectionInput::Half, DirectionInput::Wi, DirectionInput::Wo};
+    o.decoderLayout.cosineFactored = true;
+    const Material m = loadedTestMaterial(o, "layout");
+    Renderer renderer(osmesaContext());
+    renderer.setMaterial(m);
+    const struct { glm::vec2 wi, wo; float level; } cases[] = {
+        {{0.3f, 0.2f}, {0.0f, 0.0f}, 0.0f}, {{-0.6f, 0.1f}, {0.4f, -0.3f}, 1.5f}, {{0.99f, 0.0f}, {-0.2f, 0.5f}, 0.0f},
+        {{0.0f, -0.9999f}, {0.3f, 0.3f}, 3.0f},
+    };
+    float brightest = 0.0f;
+    for (const auto& c : cases) {
+        Shot shot;
+        shot.mode = ShotMode::Flat;
+        shot.wi = c.wi;
+        shot.wo = c.wo;
+        shot.level = c.level;
+        renderer.draw(shot);
+        const Image image = renderer.readback();
+        const glm::vec3 wi(c.wi, std::sqrt(1.0f - glm::dot(c.wi, c.wi))), wo(c.wo, std::sqrt(1.0f - glm::dot(c.wo, c.wo)));
+        float worst = 0.0f;
+        for (int row = 0; row < image.height; row += 3)
+            for (int x = 0; x < image.width; x += 3) {
+                const glm::vec2 uv((x + 0.5f) / image.width, 1.0f - (row + 0.5f) / image.height);
+                const glm::vec3 expected = evaluateAtLevel(m, uv, c.level, wi, wo);
+                const glm::vec3 got = pixelRgb(image, x, row);
+                for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(got[k] - expected[k]));
+                brightest = std::max({brightest, expected.x, expected.y, expected.z});
+            }
+        EXPECT_LT(worst, kFlatTolerance) << "level " << c.level << " wi " << c.wi.x << "," << c.wi.y;
+    }
+    EXPECT_GT(brightest, 0.05f) << "the comparison needs lit pixels";
+}
+
 TEST(GlVsCpu, ShippedTrainedMaterialsMatchInTextureSpace) {
     namespace fs = std::filesystem;
     int checked = 0;

@@ -1,0 +1,95 @@
+// The model layout in the file (material/layout.h, NEUMIP.md §5-6): version 2 declares the
+// decoder's direction inputs and the factored-out cosine; version 1 files keep loading with the
+// defaults; unknown keys are refused.
+#include <filesystem>
+#include <fstream>
+#include <functional>
+
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "material/material.h"
+#include "material/test_material.h"
+
+namespace neumip {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+fs::path scratch(const std::string& name) {
+    const fs::path dir = fs::temp_directory_path() / ("neumip-layout-test-" + std::to_string(::getpid())) / name;
+    fs::remove_all(dir);
+    fs::create_directories(dir.parent_path());
+    return dir;
+}
+
+json readJson(const fs::path& file) { return json::parse(std::ifstream(file)); }
+void writeJson(const fs::path& file, const json& j) { std::ofstream(file) << j.dump(1); }
+
+std::string loadError(const fs::path& folder) {
+    try {
+        loadMaterial(folder);
+    } catch (const MaterialError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST(MaterialLayout, Version2RoundTripsInputsAndCosineFactor) {
+    TestMaterialOptions o{.resolution = 16, .levels = 3};
+    o.decoderLayout.directions = {DirectionInput::Half, DirectionInput::Wi, DirectionInput::Wo};
+    o.decoderLayout.cosineFactored = true;
+    const fs::path dir = scratch("v2");
+    saveMaterial(makeTestMaterial(o), dir, false);
+    const json j = readJson(dir / "material.json");
+    EXPECT_EQ(j["version"], 2);
+    EXPECT_EQ(j["decoder"]["inputs"], json::array({"half", "wi", "wo"}));
+    EXPECT_EQ(j["decoder"]["cosine_factored"], true);
+    const Material m = loadMaterial(dir);
+    EXPECT_EQ(m.decoderLayout, o.decoderLayout);
+    EXPECT_EQ(m.decoder.inputs(), 6 + 7);
+}
+
+TEST(MaterialLayout, Version1MeansWiWoAndNoFactor) {
+    const fs::path dir = scratch("v1");
+    saveMaterial(makeTestMaterial({.resolution = 16, .levels = 3}), dir, false);
+    json j = readJson(dir / "material.json");
+    j["version"] = 1;
+    j["decoder"].erase("inputs");
+    j["decoder"].erase("cosine_factored");
+    writeJson(dir / "material.json", j);
+    const Material m = loadMaterial(dir);
+    EXPECT_EQ(m.decoderLayout, DecoderLayout{});
+    // The shipped materials of the previous format load too.
+    EXPECT_NO_THROW(loadMaterial(fs::path(NEUMIP_SOURCE_DIR) / "tests/goldens/test.neumip"));
+}
+
+TEST(MaterialLayout, RefusesWhatDoesNotFit) {
+    const fs::path dir = scratch("bad");
+    saveMaterial(makeTestMaterial({.resolution = 16, .levels = 3}), dir, false);
+    const json good = readJson(dir / "material.json");
+    auto expectRefused = [&](const std::function<void(json&)>& edit, const std::string& field) {
+        json j = good;
+        edit(j);
+        writeJson(dir / "material.json", j);
+        const std::string message = loadError(dir);
+        EXPECT_NE(message.find((dir / "material.json").string()), std::string::npos) << message;
+        EXPECT_NE(message.find(field), std::string::npos) << field << ": " << message;
+    };
+    expectRefused([](json& j) { j["colour"] = 1; }, "\"colour\": unknown key");
+    expectRefused([](json& j) { j["decoder"]["input"] = json::array({"wi"}); }, "\"decoder.input\": unknown key");
+    expectRefused([](json& j) { j["pyramid"]["mips"] = 3; }, "\"pyramid.mips\": unknown key");
+    expectRefused([](json& j) { j["offset"]["mincos"] = 0.6; }, "\"offset.mincos\": unknown key");
+    expectRefused([](json& j) { j["decoder"]["inputs"] = json::array({"wi", "view"}); }, "decoder.inputs[1]");
+    expectRefused([](json& j) { j["decoder"]["inputs"] = json::array({"wi"}); }, "decoder.network[0].weight");
+    expectRefused([](json& j) { j["decoder"]["inputs"] = json::array(); }, "decoder.inputs");
+    expectRefused([](json& j) { j["decoder"]["cosine_factored"] = "yes"; }, "decoder.cosine_factored");
+    expectRefused([](json& j) { j["decoder"].erase("cosine_factored"); }, "decoder.cosine_factored");
+    expectRefused([](json& j) { j["version"] = 3; }, "\"version\"");
+}
+
+}  // namespace
+}  // namespace neumip
