@@ -14,6 +14,9 @@ struct Image {
     int height = 0;
     int channels = 0;
     std::vector<float> pixels;  // width * height * channels, row-major, top row first
+    // Names of the channels as the file has them (read), or to give them (write; empty: the
+    // writer's defaults R, G, B, A, ...). OpenEXR keeps channels in alphabetical order of name.
+    std::vector<std::string> channelNames;
 
     Image() = default;
     Image(int w, int h, int c, float fill = 0.0f) : width(w), height(h), channels(c), pixels(size_t(w) * h * c, fill) {}

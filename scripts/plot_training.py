@@ -78,16 +78,25 @@ def table(materials):
         t = m.get("training") or {}
         psnr = t.get("validation", {}).get("psnr_db", [])
         levels = max(levels, len(psnr))
-        rows.append((m["name"], "yes" if m.get("offset") else "no", t.get("loss", "?"), psnr,
+        v = t.get("validation", {})
+        log_rmse = v.get("log_rmse", [])
+        train = v.get("train_psnr_db", [])
+        gap = f"{train[0] - psnr[0]:.2f}" if train and psnr else "–"
+        dec = m.get("decoder", {})
+        recipe = t.get("dataset_kind", "images") + (" cos" if dec.get("cosine_factored") else "") + \
+            (" half" if "half" in dec.get("inputs", []) else "")
+        rows.append((m["name"], "yes" if m.get("offset") else "no", t.get("loss", "?"), recipe, psnr,
+                     f"{log_rmse[0]:.4f}" if log_rmse else "–", gap,
                      t.get("training_seconds", 0) / 60, t.get("iterations", 0), t.get("samples", 0)))
-    head = "| material | offset | loss | " + " | ".join(f"L{s}" for s in range(levels)) + \
-           " | mean | minutes | steps | samples |"
+    head = "| material | offset | loss | data, decoder | " + " | ".join(f"L{s}" for s in range(levels)) + \
+           " | mean | L0 log RMSE | L0 train − held-out | minutes | steps | samples |"
     print(head)
     print("|" + "---|" * (head.count("|") - 1))
-    for name, off, loss, psnr, minutes_, steps, samples in rows:
+    for name, off, loss, recipe, psnr, log_rmse, gap, minutes_, steps, samples in rows:
         cells = " | ".join(f"{p:.2f}" for p in psnr)
         mean = sum(psnr) / len(psnr) if psnr else 0
-        print(f"| {name} | {off} | {loss} | {cells} | {mean:.2f} | {minutes_:.1f} | {steps} | {samples / 1e6:.0f} M |")
+        print(f"| {name} | {off} | {loss} | {recipe} | {cells} | {mean:.2f} | {log_rmse} | {gap} | {minutes_:.1f} | "
+              f"{steps} | {samples / 1e6:.0f} M |")
 
 
 def time_to_quality(logs):

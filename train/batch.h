@@ -22,7 +22,7 @@ struct Batch {
     QueryBatch q;
     torch::Tensor target;
     explicit Batch(int64_t n)
-        : q{torch::empty({n, 2}), torch::empty({n}), torch::empty({n, 2}), torch::empty({n, 3})},
+        : q{torch::empty({n, 2}), torch::empty({n}), torch::empty({n, 3}), torch::empty({n, 3})},
           target(torch::empty({n, 3})) {}
     int64_t size() const { return target.size(0); }
     void set(int64_t b, int row, int column, int level, const LevelTargets& t, int pair) {
@@ -32,13 +32,25 @@ struct Batch {
         uv[1] = 1.0f - (float(row) + 0.5f) / float(R);  // file rows are top first (docs/conventions.md)
         q.level.data_ptr<float>()[b] = float(level);      // pyramidLevel(σ0 · 2^s) = s
         const glm::vec3 wi = t.wi[pair], wo = t.wo[pair];
-        float* pwi = q.wi.data_ptr<float>() + 2 * b;
-        pwi[0] = wi.x, pwi[1] = wi.y;
+        float* pwi = q.wi.data_ptr<float>() + 3 * b;
+        pwi[0] = wi.x, pwi[1] = wi.y, pwi[2] = wi.z;
         float* pwo = q.wo.data_ptr<float>() + 3 * b;
         pwo[0] = wo.x, pwo[1] = wo.y, pwo[2] = wo.z;
         const float* rgb = t.at(pair, level, row, column);
         float* out = target.data_ptr<float>() + 3 * b;
         out[0] = rgb[0], out[1] = rgb[1], out[2] = rgb[2];
+    }
+    // Sample b from a query dataset's sample v (u, v, ωi, ωo, RGB) at `level`.
+    void setQuery(int64_t b, const float* v, int level) {
+        float* uv = q.uv.data_ptr<float>() + 2 * b;
+        uv[0] = v[0], uv[1] = v[1];
+        q.level.data_ptr<float>()[b] = float(level);
+        float* pwi = q.wi.data_ptr<float>() + 3 * b;
+        pwi[0] = v[2], pwi[1] = v[3], pwi[2] = v[4];
+        float* pwo = q.wo.data_ptr<float>() + 3 * b;
+        pwo[0] = v[5], pwo[1] = v[6], pwo[2] = v[7];
+        float* out = target.data_ptr<float>() + 3 * b;
+        out[0] = v[8], out[1] = v[9], out[2] = v[10];
     }
 };
 
@@ -53,6 +65,17 @@ inline void drawBatch(Batch& batch, const LevelTargets& t, uint64_t seed, int64_
         const int level = int((x & 0xffff) % uint64_t(L));
         const uint64_t y = rng();
         batch.set(b, int((y >> 32) % uint64_t(R)), int((y & 0xffffffff) % uint64_t(R)), level, t, pair);
+    }
+}
+
+// The same for a query dataset: level uniform over all L, then a sample of that level.
+inline void drawQueryBatch(Batch& batch, const LevelQueries& queries, uint64_t seed, int64_t step) {
+    std::mt19937_64 rng(splitmix64(seed ^ splitmix64(uint64_t(step))));
+    const int L = queries.levels();
+    for (int64_t b = 0; b < batch.size(); ++b) {
+        const uint64_t x = rng();
+        const int level = int((x & 0xffff) % uint64_t(L));
+        batch.setQuery(b, queries.at(level, int64_t((x >> 16) % uint64_t(queries.count(level)))), level);
     }
 }
 

@@ -40,6 +40,45 @@ glm::vec3 direction(const json& value, const std::filesystem::path& file, const 
 
 bool isPowerOfTwo(int n) { return n > 0 && (n & (n - 1)) == 0; }
 
+// Reads one level's query file and checks every sample (docs/dataset-format.md).
+std::vector<float> readQueries(const QueryFile& q, int buffers) {
+    const std::string name = q.file.string();
+    Image image;
+    try {
+        image = readImage(q.file);
+    } catch (const std::exception& e) {
+        throw DatasetError(fmt::format("{}: cannot read the query file ({})", name, e.what()));
+    }
+    if (image.channels != kQueryValues)
+        throw DatasetError(fmt::format("{}: has {} channels, a query file has {} (u v wi wo RGB)", name, image.channels,
+                                       kQueryValues));
+    for (int c = 0; c < kQueryValues; ++c)
+        if (image.channelNames.size() != size_t(kQueryValues) || image.channelNames[c] != kQueryChannelNames[c])
+            throw DatasetError(fmt::format("{}: channel {} is named \"{}\", a query file's channel {} is \"{}\"", name, c,
+                                           c < int(image.channelNames.size()) ? image.channelNames[c] : "",
+                                           c, kQueryChannelNames[c]));
+    if (image.width != q.resolution || image.height != q.resolution * buffers)
+        throw DatasetError(fmt::format("{}: is {}x{}, level {} with {} buffers needs {}x{}", name, image.width, image.height,
+                                       q.level, buffers, q.resolution, q.resolution * buffers));
+    const int64_t n = int64_t(image.width) * image.height;
+    for (int64_t k = 0; k < n; ++k) {
+        const float* v = &image.pixels[size_t(k) * kQueryValues];
+        const int64_t x = k % image.width, y = k / image.width;
+        for (int c = 0; c < kQueryValues; ++c)
+            if (!std::isfinite(v[c]))
+                throw DatasetError(fmt::format("{}: pixel ({}, {}) channel {} is NaN or Inf", name, x, y, c));
+        for (int w = 0; w < 2; ++w) {
+            const glm::vec3 d(v[2 + 3 * w], v[3 + 3 * w], v[4 + 3 * w]);
+            const char* which = w == 0 ? "wi" : "wo";
+            if (d.z <= 0.0f)
+                throw DatasetError(fmt::format("{}: pixel ({}, {}) {} points below the surface (z <= 0)", name, x, y, which));
+            if (std::abs(glm::length(d) - 1.0f) > 1e-3f)
+                throw DatasetError(fmt::format("{}: pixel ({}, {}) {} is not a unit vector", name, x, y, which));
+        }
+    }
+    return std::move(image.pixels);
+}
+
 }  // namespace
 
 Dataset readDataset(const std::filesystem::path& folder) {
@@ -55,8 +94,12 @@ Dataset readDataset(const std::filesystem::path& folder) {
     if (!doc.is_object()) fail(file, "not a JSON object");
     try {
         if (field(doc, "format", file, "") != "neumip-dataset") fail(file, "\"format\" is not \"neumip-dataset\"");
-        if (field(doc, "version", file, "") != 1) fail(file, "unsupported \"version\" (expected 1)");
+        const json& version = field(doc, "version", file, "");
+        if (version != 1 && version != 2) fail(file, "unsupported \"version\" (expected 1 or 2)");
         Dataset dataset;
+        const std::string kind = version == 2 ? field(doc, "kind", file, "").get<std::string>() : "images";
+        if (kind == "queries") dataset.kind = DatasetKind::Queries;
+        else if (kind != "images") fail(file, "\"kind\" must be \"images\" or \"queries\"");
         dataset.folder = std::filesystem::absolute(folder);
         dataset.name = doc.value("name", folder.filename().string());
         dataset.source = doc.value("source", "");
@@ -90,7 +133,37 @@ Dataset readDataset(const std::filesystem::path& folder) {
         const auto validationCount =
             std::count_if(dataset.pairs.begin(), dataset.pairs.end(), [](const DirectionPair& p) { return p.validation; });
         if (validationCount == 0) fail(file, "no pair has \"split\": \"validation\" (held-out pairs are required)");
-        if (validationCount == ptrdiff_t(dataset.pairs.size())) fail(file, "no pair has \"split\": \"train\"");
+        if (dataset.kind == DatasetKind::Images) {
+            if (validationCount == ptrdiff_t(dataset.pairs.size())) fail(file, "no pair has \"split\": \"train\"");
+            return dataset;
+        }
+        if (validationCount != ptrdiff_t(dataset.pairs.size()))
+            fail(file, "a query dataset's \"pairs\" are held-out pairs: every \"split\" must be \"validation\"");
+        const json& buffers = field(doc, "buffers", file, "");
+        if (!buffers.is_number_integer() || buffers.get<int>() < 1) fail(file, "\"buffers\" must be a positive integer");
+        dataset.buffers = buffers.get<int>();
+        const json& levels = field(doc, "levels", file, "");
+        if (!levels.is_number_integer() || levels.get<int>() < 1 || (dataset.resolution >> (levels.get<int>() - 1)) < 1)
+            fail(file, fmt::format("\"levels\" must be 1 .. {} for resolution {}", int(std::log2(dataset.resolution)) + 1,
+                                   dataset.resolution));
+        const json& queries = field(doc, "queries", file, "");
+        if (!queries.is_array() || int(queries.size()) != levels.get<int>())
+            fail(file, "\"queries\" must list one file per level");
+        for (size_t s = 0; s < queries.size(); ++s) {
+            const std::string where = fmt::format(" in queries[{}]", s);
+            QueryFile q;
+            const json& name = field(queries[s], "file", file, where);
+            if (!name.is_string()) fail(file, "\"file\"" + where + " is not a string");
+            q.file = dataset.folder / name.get<std::string>();
+            const json& level = field(queries[s], "level", file, where);
+            if (level != int(s)) fail(file, fmt::format("\"level\"{} must be {}", where, s));
+            q.level = int(s);
+            const json& n = field(queries[s], "resolution", file, where);
+            if (n != (dataset.resolution >> s))
+                fail(file, fmt::format("\"resolution\"{} must be {} (resolution >> level)", where, dataset.resolution >> s));
+            q.resolution = dataset.resolution >> s;
+            dataset.queries.push_back(q);
+        }
         return dataset;
     } catch (const json::exception& e) {
         fail(file, fmt::format("unexpected value: {}", e.what()));
@@ -154,6 +227,12 @@ DatasetTargets buildTargets(const Dataset& dataset, int levels, int threads, con
     for (std::thread& t : pool) t.join();
     for (const std::string& e : errors)
         if (!e.empty()) throw DatasetError(e);
+    if (dataset.kind == DatasetKind::Queries) {
+        if (int(dataset.queries.size()) < levels)
+            throw DatasetError(fmt::format("{}: has query files for {} levels, {} were asked for",
+                                           (dataset.folder / "dataset.json").string(), dataset.queries.size(), levels));
+        for (int s = 0; s < levels; ++s) targets.queries.perLevel.push_back(readQueries(dataset.queries[s], dataset.buffers));
+    }
     return targets;
 }
 

@@ -12,6 +12,7 @@
 #include <glm/glm.hpp>
 
 #include "imaging/image.h"
+#include "imaging/query_file.h"
 
 namespace neumip::train {
 
@@ -26,13 +27,27 @@ struct DirectionPair {
     bool validation = false;
 };
 
+// docs/dataset-format.md: "images" (one σ0 image per direction pair; levels by blurring) or
+// "queries" (every sample its own directions and position; each level rendered at its own
+// resolution; held-out pairs as images).
+enum class DatasetKind { Images, Queries };
+
+struct QueryFile {
+    std::filesystem::path file;  // absolute
+    int level = 0;
+    int resolution = 0;          // N = R >> level; the file is N x (buffers · N)
+};
+
 struct Dataset {
+    DatasetKind kind = DatasetKind::Images;
     std::filesystem::path folder;
     std::string name;
     std::string source;       // the material source it was rendered from, as dataset.json says
     int resolution = 0;       // R
     float baseRadius = 0.5f;  // σ0, texels
-    std::vector<DirectionPair> pairs;
+    std::vector<DirectionPair> pairs;  // queries kind: the held-out pairs only
+    int buffers = 0;                   // queries kind: K buffers per level
+    std::vector<QueryFile> queries;    // queries kind: one per level, level order
 };
 
 // Reads and checks dataset.json (not the images). Throws DatasetError naming the file and field.
@@ -51,15 +66,28 @@ struct LevelTargets {
     }
 };
 
+// The training samples of a query dataset, per level: kQueryValues floats each, in the file's
+// channel order (u, v, ωi, ωo, RGB).
+inline constexpr int kQueryValues = kQueryChannels;
+struct LevelQueries {
+    std::vector<std::vector<float>> perLevel;
+    int levels() const { return int(perLevel.size()); }
+    int64_t count(int level) const { return int64_t(perLevel[level].size() / kQueryValues); }
+    const float* at(int level, int64_t k) const { return &perLevel[level][size_t(k) * kQueryValues]; }
+};
+
 struct DatasetTargets {
-    LevelTargets train, validation;
+    LevelTargets train, validation;  // queries kind: train is empty
+    LevelQueries queries;            // queries kind only
+    bool hasQueries() const { return !queries.perLevel.empty(); }
 };
 
 // The periodic Gaussian blur used for the levels: imaging's periodicGaussianBlur, or an equal
 // faster one (train/target_blur.h).
 using PeriodicBlur = std::function<Image(const Image&, double sigma)>;
 
-// Reads every image (checking size and values) and blurs it to each level, on `threads` threads.
+// Reads every image (checking size and values) and blurs it to each level, on `threads` threads;
+// for a query dataset also reads and checks the query files of levels 0 .. levels-1.
 DatasetTargets buildTargets(const Dataset& dataset, int levels, int threads, const PeriodicBlur& blur = {});
 
 }  // namespace neumip::train

@@ -41,8 +41,17 @@ int main(int argc, char** argv) {
         ->capture_default_str()->check(CLI::PositiveNumber);
     app.add_option("--decay-fraction", o.decayFraction, "last fraction of the run with exponential lr decay")
         ->capture_default_str()->check(CLI::Range(0.0, 1.0));
-    app.add_option("--loss", loss, "l1 or mse+l1 (MSE + 0.1 L1)")->capture_default_str()
-        ->check(CLI::IsMember({"l1", "mse+l1"}));
+    app.add_option("--loss", loss, "l1, mse+l1 (MSE + 0.1 L1) or log (MSE of log1p values + 0.01 L1)")
+        ->capture_default_str()->check(CLI::IsMember({"l1", "mse+l1", "log"}));
+    std::vector<std::string> decoderInputs{"wi", "wo"};
+    app.add_option("--decoder-inputs", decoderInputs, "direction inputs of the decoder, in order (wi wo half)")
+        ->capture_default_str()->check(CLI::IsMember({"wi", "wo", "half"}));
+    app.add_option("--latent-lr-scale", o.latentLearningRateScale, "latent textures' learning rate / the networks'")
+        ->capture_default_str()->check(CLI::PositiveNumber);
+    app.add_flag("--pyramid-curriculum", o.pyramidCurriculum,
+                 "blur the pyramid levels too during the curriculum (sigma / 2^level)");
+    app.add_flag("--cosine-factored", o.model.decoderLayout.cosineFactored,
+                 "the decoder predicts M / cos(theta_i); cos(theta_i) is multiplied back");
     app.add_option("--seed", o.seed, "seed of the initialisation and of the query stream")->capture_default_str();
     app.add_option("--threads", o.threads, "threads (torch and OpenBLAS)")->capture_default_str()->check(CLI::Range(1, 64));
     app.add_option("--blur-start", o.blurStart, "curriculum: offset texture blur sigma at step 0 (texels)")
@@ -66,7 +75,13 @@ int main(int argc, char** argv) {
     CLI11_PARSE(app, argc, argv);
 
     o.model.offset = !noOffset;
-    o.loss = loss == "l1" ? Loss::L1 : Loss::MseL1;
+    o.loss = loss == "l1" ? Loss::L1 : loss == "log" ? Loss::Log : Loss::MseL1;
+    o.model.decoderLayout.directions.clear();
+    for (const std::string& name : decoderInputs) {
+        neumip::DirectionInput d;
+        neumip::layout::parseDirectionInput(name, d);
+        o.model.decoderLayout.directions.push_back(d);
+    }
     o.requiredResolution = resolution;
     o.requiredBaseRadius = baseRadius;
     for (int k = 0; k < argc; ++k) {

@@ -9,9 +9,6 @@
 namespace neumip::train {
 namespace {
 
-// kMaxLogRadiance of docs/conventions.md ("Numeric guards"): exp(min(x, 20)).
-constexpr double kMaxLogRadiance = 20.0;
-
 torch::nn::Sequential mlp(int inputs, int hidden, int layers, int outputs) {
     torch::nn::Sequential net;
     int width = inputs;
@@ -96,6 +93,12 @@ torch::Tensor circulantGaussian(int n, double sigma) {
     return k;
 }
 
+// x, y of normalize(ωi + ωo) (model/guards.h's halfVector; ωi, ωo above the surface never cancel).
+torch::Tensor halfVectorXy(const torch::Tensor& wi, const torch::Tensor& wo) {
+    auto h = wi + wo;
+    return (h / torch::clamp_min(h.norm(2, 1, true), 1e-8)).slice(1, 0, 2);
+}
+
 }  // namespace
 
 torch::Tensor periodicBlur(const torch::Tensor& texture, int size, double sigma) {
@@ -110,12 +113,15 @@ torch::Tensor periodicBlur(const torch::Tensor& texture, int size, double sigma)
 }
 
 torch::Tensor yuvExpShadow(const torch::Tensor& y) {
-    // A: YUV -> RGB, NEUMIP.md §5 (rows R, G, B; columns Y, U, V).
-    static const auto A = torch::tensor({1.0f, 0.0f, 1.13983f, 1.0f, -0.39465f, -0.58060f, 1.0f, 2.03211f, 0.0f})
-                              .view({3, 3});
+    static const torch::Tensor A = [] {
+        auto a = torch::empty({3, 3});
+        for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c) a[r][c] = layout::kYuvToRgb[r][c];
+        return a;
+    }();
     auto logRgb = torch::matmul(y.slice(1, 0, 3), A.t());
-    auto shadow = 0.1 + torch::sigmoid(y.slice(1, 3, 6));
-    return torch::relu((torch::exp(torch::clamp_max(logRgb, kMaxLogRadiance)) - 1.0) * shadow);
+    auto shadow = layout::kShadowFloor + torch::sigmoid(y.slice(1, 3, 6));
+    return torch::relu((torch::exp(torch::clamp_max(logRgb, double(layout::kMaxLogRadiance))) - 1.0) * shadow);
 }
 
 NeuMipModel::NeuMipModel(const ModelOptions& options, uint64_t seed, double initStddev) : options_(options) {
@@ -131,9 +137,11 @@ NeuMipModel::NeuMipModel(const ModelOptions& options, uint64_t seed, double init
         options_.offsetLevels = std::clamp(options.offsetLevels, 1, options.levels);
         offsetTexture_ = register_parameter("offset_texture", torch::zeros({int64_t(R) * R, options.offsetChannels}));
         offsetNetwork_ = register_module(
-            "offset_network", mlp(options.offsetChannels + 2, options.hidden, options.layers, 1));
+            "offset_network", mlp(options.offsetChannels + layout::kOffsetDirectionValues, options.hidden,
+                                  options.layers, layout::kOffsetOutputs));
     }
-    decoder_ = register_module("decoder", mlp(options.channels + 4, options.hidden, options.layers, 6));
+    decoder_ = register_module("decoder", mlp(options.decoderLayout.inputs(options.channels), options.hidden,
+                                              options.layers, layout::headOutputs(Head::YuvExpShadow)));
 }
 
 std::vector<torch::Tensor> NeuMipModel::offsetLevels() {
@@ -150,6 +158,19 @@ std::vector<torch::Tensor> NeuMipModel::offsetLevels() {
         auto down = torch::avg_pool2d(img, 2);
         out.push_back(down.permute({0, 2, 3, 1}).reshape({int64_t(n / 2) * (n / 2), c}));
     }
+    return out;
+}
+
+std::vector<torch::Tensor> NeuMipModel::latentParameters() {
+    std::vector<torch::Tensor> out = pyramid_;
+    if (options_.offset) out.push_back(offsetTexture_);
+    return out;
+}
+
+std::vector<torch::Tensor> NeuMipModel::networkParameters() {
+    std::vector<torch::Tensor> out = decoder_->parameters();
+    if (options_.offset)
+        for (auto& p : offsetNetwork_->parameters()) out.push_back(p);
     return out;
 }
 
@@ -180,9 +201,22 @@ torch::Tensor NeuMipModel::forward(const QueryBatch& q) {
         auto cosine = torch::clamp_min(q.wo.slice(1, 2, 3), options_.minCos);
         uv = (q.uv + r * woxy / cosine).contiguous();
     }
-    auto v = trilinearLookup(pyramid_, uv, q.level);
-    auto y = decoder_->forward(torch::cat({q.wi, woxy, v}, 1));
-    return yuvExpShadow(y);
+    std::vector<torch::Tensor> levels = pyramid_;
+    if (pyramidBlurSigma > 0.0)
+        for (int s = 0; s < options_.levels; ++s) {
+            const double sigma = std::ldexp(pyramidBlurSigma, -s);
+            if (sigma >= 1.0 / 3.0) levels[s] = periodicBlur(pyramid_[s], options_.resolution >> s, sigma);
+        }
+    auto v = trilinearLookup(levels, uv, q.level);
+    std::vector<torch::Tensor> inputs;
+    for (DirectionInput d : options_.decoderLayout.directions) {
+        if (d == DirectionInput::Wi) inputs.push_back(q.wi.slice(1, 0, 2));
+        if (d == DirectionInput::Wo) inputs.push_back(woxy);
+        if (d == DirectionInput::Half) inputs.push_back(halfVectorXy(q.wi, q.wo));
+    }
+    inputs.push_back(v);
+    auto rgb = yuvExpShadow(decoder_->forward(torch::cat(inputs, 1)));
+    return options_.decoderLayout.cosineFactored ? rgb * q.wi.slice(1, 2, 3) : rgb;
 }
 
 Material NeuMipModel::toMaterial(const std::string& name, float baseRadius) {
@@ -202,6 +236,7 @@ Material NeuMipModel::toMaterial(const std::string& name, float baseRadius) {
         m.offset = std::move(off);
     }
     m.decoder = exportMlp(decoder_);
+    m.decoderLayout = options_.decoderLayout;
     m.head = Head::YuvExpShadow;
     return m;
 }
@@ -227,6 +262,8 @@ void NeuMipModel::loadFrom(const Material& material) {
         options_.minCos = material.offset->minCos;
         setOffsetFrozen(true);  // the material's texture is final: no curriculum blur
     }
+    if (material.decoderLayout != options_.decoderLayout)
+        throw std::runtime_error("material and model disagree on the decoder's inputs or cosine factor");
     importMlp(decoder_, material.decoder, "decoder");
     if (material.head != Head::YuvExpShadow) throw std::runtime_error("only the yuv_exp_shadow head is trained");
 }

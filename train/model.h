@@ -10,7 +10,7 @@
 namespace neumip::train {
 
 // A batch of queries: uv [B, 2] (un-offset, periods), level [B] = pyramidLevel(σ, σ0, L),
-// wi [B, 2] and wo [B, 3] (wo.z is needed by H).
+// wi [B, 3] and wo [B, 3] (wo.z is needed by H, wi.z by a factored-out cosine and the half vector).
 struct QueryBatch {
     torch::Tensor uv, level, wi, wo;
 };
@@ -29,6 +29,13 @@ public:
 
     // Curriculum: σ in level-0 texels of the periodic Gaussian applied to T_off level 0 (0 = none).
     double offsetBlurSigma = 0.0;
+    // Curriculum on the pyramid (the NeuMIP authors' latent smoothing): level s is seen through a
+    // periodic Gaussian of σ / 2^s of its own texels (skipped below a third of a texel; 0 = none).
+    double pyramidBlurSigma = 0.0;
+    // The latent textures (pyramid levels and T_off) and the networks' weights, for optimiser
+    // groups with their own learning rates.
+    std::vector<torch::Tensor> latentParameters();
+    std::vector<torch::Tensor> networkParameters();
     // Bakes the current blur into T_off and stops training it.
     void freezeOffsetTexture();
     bool offsetFrozen() const { return frozen_; }

@@ -6,9 +6,13 @@
 #include <optional>
 #include <string>
 
+#include "material/layout.h"
+
 namespace neumip::train {
 
-enum class Loss { L1, MseL1 };  // L1, or MSE + 0.1 L1 (better for specular highlights)
+// L1; MSE + 0.1 L1; or the log-space loss of the NeuMIP authors: MSE of log1p(max(y, -0.1))
+// against log1p(t), plus 0.01 L1 on the linear values (HDR highlights stop dominating).
+enum class Loss { L1, MseL1, Log };
 const char* lossName(Loss loss);
 
 struct ModelOptions {
@@ -21,6 +25,7 @@ struct ModelOptions {
     int hidden = 25;         // width of the hidden layers of both networks
     int layers = 4;          // linear layers per network (ReLU between them)
     float minCos = 0.6f;     // the 0.6 of H (NEUMIP.md §4)
+    DecoderLayout decoderLayout;  // the decoder's direction inputs and whether cos θi is factored out
 };
 
 struct TrainOptions {
@@ -45,6 +50,10 @@ struct TrainOptions {
     double blurStart = 8.0;
     double blurEnd = 1.0;
     double curriculumFraction = 1.0 / 3.0;
+    // The latents' learning rate is this times the networks' (both follow the same schedule).
+    double latentLearningRateScale = 1.0;
+    // Also blur the pyramid during the curriculum (σ as the offset's, / 2^s per level), then not.
+    bool pyramidCurriculum = false;
     double initStddev = 0.1;          // pyramid latents ~ N(0, initStddev²); offset texture zeros
     double maxMinutes = 0;            // > 0: stop (and export) when training time reaches this
     double validateEverySeconds = 15;

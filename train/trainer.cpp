@@ -35,32 +35,50 @@ double psnrOf(double mse) { return mse > 0 ? 10.0 * std::log10(1.0 / mse) : 99.0
 torch::Tensor lossOf(const torch::Tensor& prediction, const torch::Tensor& target, Loss loss) {
     auto d = prediction - target;
     if (loss == Loss::L1) return d.abs().mean();
-    return d.square().mean() + 0.1 * d.abs().mean();
+    if (loss == Loss::MseL1) return d.square().mean() + 0.1 * d.abs().mean();
+    // Log space: the clamp keeps log1p defined for the slightly negative values an unbounded
+    // head could give (ours is >= 0, so it never binds).
+    auto logError = torch::log1p(torch::clamp_min(prediction, -0.1)) - torch::log1p(target);
+    return logError.square().mean() + 0.01 * d.abs().mean();
 }
 
-// Sum of squared errors per level, over `batch` (all at one level when level >= 0).
-void accumulateErrors(NeuMipModel& model, const Batch& batch, std::vector<double>& sse, std::vector<double>& count) {
-    torch::NoGradGuard guard;
-    auto e = (model.forward(batch.q) - batch.target).square().sum(1).contiguous();
-    const float* pe = e.data_ptr<float>();
-    const float* pl = batch.q.level.data_ptr<float>();
-    for (int64_t b = 0; b < batch.size(); ++b) {
-        const int s = int(pl[b]);
-        sse[s] += pe[b];
-        count[s] += 3;
+// Squared errors per level, linear and in log space (log1p, the HDR-fair measure), summed over
+// batches.
+struct LevelErrors {
+    std::vector<double> sse, logSse, count;
+    explicit LevelErrors(int levels) : sse(levels, 0.0), logSse(levels, 0.0), count(levels, 0.0) {}
+    void add(NeuMipModel& model, const Batch& batch) {
+        torch::NoGradGuard guard;
+        auto y = model.forward(batch.q);
+        auto e = (y - batch.target).square().sum(1).contiguous();
+        auto le = (torch::log1p(torch::clamp_min(y, 0.0)) - torch::log1p(torch::clamp_min(batch.target, 0.0)))
+                      .square().sum(1).contiguous();
+        const float* pe = e.data_ptr<float>();
+        const float* ple = le.data_ptr<float>();
+        const float* pl = batch.q.level.data_ptr<float>();
+        for (int64_t b = 0; b < batch.size(); ++b) {
+            const int s = int(pl[b]);
+            sse[s] += pe[b];
+            logSse[s] += ple[b];
+            count[s] += 3;
+        }
     }
-}
-
-std::vector<double> psnrPerLevel(const std::vector<double>& sse, const std::vector<double>& count,
-                                 std::vector<double>* mse = nullptr) {
-    std::vector<double> out;
-    for (size_t s = 0; s < sse.size(); ++s) {
-        const double m = sse[s] / std::max(1.0, count[s]);
-        if (mse) mse->push_back(m);
-        out.push_back(psnrOf(m));
+    std::vector<double> mse() const {
+        std::vector<double> out;
+        for (size_t s = 0; s < sse.size(); ++s) out.push_back(sse[s] / std::max(1.0, count[s]));
+        return out;
     }
-    return out;
-}
+    std::vector<double> psnr() const {
+        std::vector<double> out;
+        for (double m : mse()) out.push_back(psnrOf(m));
+        return out;
+    }
+    std::vector<double> logRmse() const {
+        std::vector<double> out;
+        for (size_t s = 0; s < sse.size(); ++s) out.push_back(std::sqrt(logSse[s] / std::max(1.0, count[s])));
+        return out;
+    }
+};
 
 // A fixed, seeded subset of held-out samples, the same levels mix for each level, watched during
 // training (the full held-out set is measured at the end).
@@ -85,23 +103,42 @@ WatchedSet makeWatchedSet(const LevelTargets& v, int perLevel, uint64_t seed) {
 }
 
 std::vector<double> validateWatched(NeuMipModel& model, WatchedSet& w, int levels) {
-    std::vector<double> sse(levels, 0.0), count(levels, 0.0);
-    for (const Batch& b : w.chunks) accumulateErrors(model, b, sse, count);
-    return psnrPerLevel(sse, count);
+    LevelErrors errors(levels);
+    for (const Batch& b : w.chunks) errors.add(model, b);
+    return errors.psnr();
 }
 
-// Every pixel of every held-out pair at every level.
-std::vector<double> validateAll(NeuMipModel& model, const LevelTargets& v, std::vector<double>* mse) {
+// Every pixel of the first `maxPairs` pairs of `v` at every level.
+LevelErrors errorsOnPairs(NeuMipModel& model, const LevelTargets& v, int maxPairs) {
     const int R = v.resolution, L = v.levels;
-    std::vector<double> sse(L, 0.0), count(L, 0.0);
+    LevelErrors errors(L);
     Batch b(int64_t(R) * R);
-    for (int pair = 0; pair < v.pairCount(); ++pair)
+    for (int pair = 0; pair < std::min(maxPairs, v.pairCount()); ++pair)
         for (int s = 0; s < L; ++s) {
             for (int r = 0; r < R; ++r)
                 for (int i = 0; i < R; ++i) b.set(int64_t(r) * R + i, r, i, s, v, pair);
-            accumulateErrors(model, b, sse, count);
+            errors.add(model, b);
         }
-    return psnrPerLevel(sse, count, mse);
+    return errors;
+}
+
+// The error on training data measured like the held-out one: as many samples per level as
+// `pairs` held-out images have (the first ones of a query dataset's levels, or the first
+// `pairs` training images), so the train / held-out gap says how much the model overfits.
+LevelErrors errorsOnTrainingData(NeuMipModel& model, const DatasetTargets& targets, int pairs) {
+    if (!targets.hasQueries()) return errorsOnPairs(model, targets.train, pairs);
+    const int L = targets.queries.levels(), R = targets.validation.resolution;
+    LevelErrors errors(L);
+    const int64_t chunk = 1 << 16;
+    for (int s = 0; s < L; ++s) {
+        const int64_t n = std::min(targets.queries.count(s), int64_t(pairs) * R * R);
+        for (int64_t start = 0; start < n; start += chunk) {
+            Batch batch(std::min(chunk, n - start));
+            for (int64_t k = 0; k < batch.size(); ++k) batch.setQuery(k, targets.queries.at(s, start + k), s);
+            errors.add(model, batch);
+        }
+    }
+    return errors;
 }
 
 double mean(const std::vector<double>& x) {
@@ -110,14 +147,22 @@ double mean(const std::vector<double>& x) {
     return x.empty() ? 0.0 : s / double(x.size());
 }
 
+std::string decoderInputsName(const DecoderLayout& layout) {
+    std::string names;
+    for (DirectionInput d : layout.directions) names += (names.empty() ? "" : ",") + std::string(layout::directionInputName(d));
+    return names;
+}
+
 std::string runConfig(const TrainOptions& o, const Dataset& d) {
     const ModelOptions& m = o.model;
     return fmt::format(
         "dataset={} R={} L={} c={} offset={} c_off={} L_off={} hidden={} layers={} iterations={} batch={} lr={} "
-        "final_lr={} decay={} loss={} seed={} blur={}..{} curriculum={} init={}",
+        "final_lr={} decay={} loss={} seed={} blur={}..{} curriculum={} init={} decoder_inputs={} cosine_factored={} "
+        "latent_lr_scale={} pyramid_curriculum={}",
         d.folder.string(), m.resolution, m.levels, m.channels, m.offset, m.offsetChannels, m.offsetLevels, m.hidden,
         m.layers, o.iterations, o.batch, o.learningRate, o.finalLearningRate, o.decayFraction, lossName(o.loss), o.seed,
-        o.blurStart, o.blurEnd, o.curriculumFraction, o.initStddev);
+        o.blurStart, o.blurEnd, o.curriculumFraction, o.initStddev, decoderInputsName(m.decoderLayout),
+        m.decoderLayout.cosineFactored, o.latentLearningRateScale, o.pyramidCurriculum);
 }
 
 // Schedules, as functions of the run's progress f in [0, 1]: the step fraction, or with
@@ -139,8 +184,18 @@ double learningRateAt(const TrainOptions& o, double f) {
     return o.learningRate * std::pow(o.finalLearningRate / o.learningRate, std::min(1.0, (f - start) / o.decayFraction));
 }
 
-void setLearningRate(torch::optim::Adam& adam, double lr) {
-    for (auto& group : adam.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
+// Group 0: the latent textures, group 1: the networks (makeOptimizer).
+void setLearningRate(torch::optim::Adam& adam, double lr, double latentScale) {
+    auto& groups = adam.param_groups();
+    for (size_t g = 0; g < groups.size(); ++g)
+        static_cast<torch::optim::AdamOptions&>(groups[g].options()).lr(g == 0 ? lr * latentScale : lr);
+}
+
+torch::optim::Adam makeOptimizer(NeuMipModel& model, double lr) {
+    std::vector<torch::optim::OptimizerParamGroup> groups;
+    groups.emplace_back(model.latentParameters(), std::make_unique<torch::optim::AdamOptions>(lr));
+    groups.emplace_back(model.networkParameters(), std::make_unique<torch::optim::AdamOptions>(lr));
+    return torch::optim::Adam(std::move(groups), torch::optim::AdamOptions(lr));
 }
 
 void onInterrupt(int) { stopRequested = true; }
@@ -157,7 +212,14 @@ const char* stopReasonName(StopReason reason) {
     return "?";
 }
 
-const char* lossName(Loss loss) { return loss == Loss::L1 ? "l1" : "mse+0.1l1"; }
+const char* lossName(Loss loss) {
+    switch (loss) {
+        case Loss::L1: return "l1";
+        case Loss::MseL1: return "mse+0.1l1";
+        case Loss::Log: return "log";
+    }
+    return "?";
+}
 
 void requestStop() { stopRequested = true; }
 
@@ -192,11 +254,15 @@ TrainResult train(const TrainOptions& optionsIn) {
     say(fmt::format("{}: {} pairs at {}x{}, sigma0 {}; building {} level targets", dataset.folder.string(),
                     dataset.pairs.size(), dataset.resolution, dataset.resolution, dataset.baseRadius, L));
     const DatasetTargets targets = buildTargets(dataset, L, std::max(1, o.threads), circulantPeriodicBlur);
-    say(fmt::format("targets ready in {:.1f} s: {} train, {} validation pairs", secondsSince(prepStart),
-                    targets.train.pairCount(), targets.validation.pairCount()));
+    if (targets.hasQueries())
+        say(fmt::format("targets ready in {:.1f} s: {} query buffers per level, {} validation pairs",
+                        secondsSince(prepStart), dataset.buffers, targets.validation.pairCount()));
+    else
+        say(fmt::format("targets ready in {:.1f} s: {} train, {} validation pairs", secondsSince(prepStart),
+                        targets.train.pairCount(), targets.validation.pairCount()));
 
     NeuMipModel model(o.model, o.seed, o.initStddev);
-    torch::optim::Adam adam(model.parameters(), torch::optim::AdamOptions(o.learningRate));
+    torch::optim::Adam adam = makeOptimizer(model, o.learningRate);
     const std::string config = runConfig(o, dataset);
     CheckpointState state;
     state.config = config;
@@ -278,8 +344,12 @@ TrainResult train(const TrainOptions& optionsIn) {
                 model.offsetBlurSigma = blurSigmaAt(o, f);
             }
         }
-        setLearningRate(adam, learningRateAt(o, f));
-        drawBatch(batch, targets.train, o.seed, step);
+        setLearningRate(adam, learningRateAt(o, f), o.latentLearningRateScale);
+        model.pyramidBlurSigma = o.pyramidCurriculum && f < o.curriculumFraction ? blurSigmaAt(o, f) : 0.0;
+        if (targets.hasQueries())
+            drawQueryBatch(batch, targets.queries, o.seed, step);
+        else
+            drawBatch(batch, targets.train, o.seed, step);
         model.zero_grad(true);  // undefined grads: no fill, and a frozen tensor gets no Adam step
         auto loss = lossOf(model.forward(batch.q), batch.target, o.loss);
         const double value = step == o.nonFiniteAtStep ? double(NAN) : loss.item<double>();
@@ -345,8 +415,9 @@ TrainResult train(const TrainOptions& optionsIn) {
     Material shipped = loadMaterial(o.out);
     NeuMipModel check(o.model, o.seed, o.initStddev);
     check.loadFrom(shipped);
-    std::vector<double> mse;
-    result.finalPsnr = validateAll(check, targets.validation, &mse);
+    const LevelErrors heldOut = errorsOnPairs(check, targets.validation, targets.validation.pairCount());
+    const LevelErrors onTraining = errorsOnTrainingData(check, targets, targets.validation.pairCount());
+    result.finalPsnr = heldOut.psnr();
     result.trainingSeconds = trainingSeconds;
 
     nlohmann::json t;
@@ -355,7 +426,13 @@ TrainResult train(const TrainOptions& optionsIn) {
     t["dataset"] = o.dataset.string();
     t["dataset_name"] = dataset.name;
     t["command"] = o.commandLine;
-    t["train_pairs"] = targets.train.pairCount();
+    if (targets.hasQueries()) {
+        int64_t queries = 0;
+        for (int s = 0; s < L; ++s) queries += targets.queries.count(s);
+        t["train_queries"] = queries;
+    } else {
+        t["train_pairs"] = targets.train.pairCount();
+    }
     t["iterations"] = step;
     t["batch"] = o.batch;
     t["samples"] = step * int64_t(o.batch);
@@ -367,6 +444,8 @@ TrainResult train(const TrainOptions& optionsIn) {
     t["seed"] = o.seed;
     t["threads"] = o.threads;
     t["init_stddev"] = o.initStddev;
+    t["latent_learning_rate_scale"] = o.latentLearningRateScale;
+    t["pyramid_curriculum"] = o.pyramidCurriculum;
     if (o.model.offset)
         t["curriculum"] = {{"offset_blur_start_texels", o.blurStart},
                            {"offset_blur_end_texels", o.blurEnd},
@@ -378,7 +457,12 @@ TrainResult train(const TrainOptions& optionsIn) {
                        {"measure", "PSNR in dB (peak 1, linear RGB) of the mean squared error over every pixel of "
                                    "every held-out direction pair, per pyramid level, of the exported half-float file"},
                        {"psnr_db", result.finalPsnr},
-                       {"mse", mse}};
+                       {"mse", heldOut.mse()},
+                       {"log_rmse", heldOut.logRmse()},
+                       {"log_rmse_measure", "RMS of log(1 + M) - log(1 + target) over the same pixels"},
+                       {"train_psnr_db", onTraining.psnr()},
+                       {"train_measure", "the same PSNR on as many training samples per level (the first ones)"}};
+    t["dataset_kind"] = targets.hasQueries() ? "queries" : "images";
     shipped.training = t;
     shipped.description = o.description;
     saveMaterial(shipped, o.out, true);

@@ -26,6 +26,7 @@ ModelOptions optionsOf(const Material& m) {
     }
     o.hidden = m.decoder.layers.front().outputs;
     o.layers = int(m.decoder.layers.size());
+    o.decoderLayout = m.decoderLayout;
     return o;
 }
 
@@ -42,7 +43,7 @@ void compareAtRandomQueries(const Material& material) {
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);
     const int B = 4000, L = material.pyramid.levelCount();
     std::vector<Query> queries(B);
-    QueryBatch q{torch::empty({B, 2}), torch::empty({B}), torch::empty({B, 2}), torch::empty({B, 3})};
+    QueryBatch q{torch::empty({B, 2}), torch::empty({B}), torch::empty({B, 3}), torch::empty({B, 3})};
     for (int b = 0; b < B; ++b) {
         Query& x = queries[b];
         x.uv = {3 * unit(rng) - 1, 3 * unit(rng) - 1};  // outside one period too: GL_REPEAT
@@ -52,7 +53,7 @@ void compareAtRandomQueries(const Material& material) {
         x.wo = hemisphere(rng);
         q.uv[b][0] = x.uv.x, q.uv[b][1] = x.uv.y;
         q.level[b] = pyramidLevel(x.sigma, material.baseRadius, L);
-        q.wi[b][0] = x.wi.x, q.wi[b][1] = x.wi.y;
+        q.wi[b][0] = x.wi.x, q.wi[b][1] = x.wi.y, q.wi[b][2] = x.wi.z;
         q.wo[b][0] = x.wo.x, q.wo[b][1] = x.wo.y, q.wo[b][2] = x.wo.z;
     }
     torch::NoGradGuard guard;
@@ -88,6 +89,16 @@ TEST(TrainerForward, EqualsPlainEvaluationWithoutOffset) {
     o.levels = 4;
     o.offset = false;
     o.seed = 5;
+    compareAtRandomQueries(makeTestMaterial(o));
+}
+
+TEST(TrainerForward, EqualsPlainEvaluationWithHalfVectorAndFactoredCosine) {
+    TestMaterialOptions o;
+    o.resolution = 32;
+    o.levels = 4;
+    o.seed = 7;
+    o.decoderLayout.directions = {DirectionInput::Wi, DirectionInput::Wo, DirectionInput::Half};
+    o.decoderLayout.cosineFactored = true;
     compareAtRandomQueries(makeTestMaterial(o));
 }
 

@@ -43,8 +43,7 @@ QueryBatch randomQueries(int B, int levels) {
     auto wi = torch::randn({B, 3});
     wi.select(1, 2).abs_().add_(0.05);
     wi = wi / wi.norm(2, 1, true);
-    return {torch::rand({B, 2}) * 2 - 0.5, torch::rand({B}) * (levels - 1), wi.slice(1, 0, 2).contiguous(),
-            wo.contiguous()};
+    return {torch::rand({B, 2}) * 2 - 0.5, torch::rand({B}) * (levels - 1), wi.contiguous(), wo.contiguous()};
 }
 
 void expectSameTexture(const Texture& a, const Texture& b) {

@@ -25,4 +25,19 @@ glm::vec3 syntheticRadiance(glm::vec2 uv, glm::vec3 wi, glm::vec3 wo);
 std::filesystem::path writeSyntheticDataset(const std::filesystem::path& folder,
                                             const SyntheticDatasetOptions& options = {});
 
+struct SyntheticQueryOptions {
+    int resolution = 32;
+    int levels = 3;
+    int buffers = 8;            // K per level
+    int validationPairs = 8;
+    float baseRadius = 0.5f;
+    uint32_t seed = 7;
+};
+
+// The query kind of docs/dataset-format.md for the same material: every pixel its own (ωi, ωo)
+// and sub-texel position; level s holds M blurred to σ_s = σ0 · 2^s like the trainer's image
+// levels (σ0 itself is the point sample, as in writeSyntheticDataset), by Gaussian quadrature.
+std::filesystem::path writeSyntheticQueryDataset(const std::filesystem::path& folder,
+                                                 const SyntheticQueryOptions& options = {});
+
 }  // namespace neumip::test

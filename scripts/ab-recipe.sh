@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# A/B of training recipes at equal training time (docs/training.md, "Recipe A/B"): for each
+# material the arms train side by side, one thread each, so they share the machine's load
+# equally, from the same seed and the same held-out pairs; then the per-level table of their
+# held-out PSNR is printed.
+#
+#   scripts/ab-recipe.sh MINUTES ARM ARM [ARM ...] [-- MATERIAL ...]   default materials: specular wool_twisted
+#
+# An arm is a "+"-joined list of recipe options, or "base":
+#   queries  the query dataset datasets/NAME_q (per-sample directions; docs/dataset-format.md)
+#            instead of the image dataset datasets/NAME
+#   log      the log-space loss (--loss log) instead of the old one (l1; specular mse+l1)
+#   cos      the cosine factored out of the decoder (--cosine-factored)
+#   half     the half vector as a third decoder input (--decoder-inputs wi wo half)
+#   c12, h16 ...  other latent channels / network widths
+# Results: out/ab/MATERIAL_ARM.neumip (material, training log .csv beside it).
+# Environment: BUILD (default build-train).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BUILD=${BUILD:-build-train}
+TRAIN="$BUILD/train/neumip-train"
+minutes=$1; shift
+arms=(); materials=()
+while [ $# -gt 0 ] && [ "$1" != -- ]; do arms+=("$1"); shift; done
+[ "${1:-}" != -- ] || { shift; materials=("$@"); }
+[ ${#materials[@]} -gt 0 ] || materials=(specular wool_twisted)
+[ ${#arms[@]} -ge 2 ] || { echo "usage: $0 MINUTES ARM ARM [ARM ...] [-- MATERIAL ...]" >&2; exit 2; }
+mkdir -p out/ab
+
+run_arm() {  # MATERIAL ARM
+    local material=$1 arm=$2 dataset="datasets/$1" loss=l1 extra=()
+    [ "$material" != specular ] || loss=mse+l1
+    for option in ${arm//+/ }; do
+        case $option in
+            base) ;;
+            queries) dataset="datasets/${material}_q" ;;
+            log) loss=log ;;
+            cos) extra+=(--cosine-factored) ;;
+            half) extra+=(--decoder-inputs wi wo half) ;;
+            c[0-9]*) extra+=(--channels "${option#c}") ;;
+            h[0-9]*) extra+=(--hidden "${option#h}") ;;
+            *) echo "unknown recipe option $option" >&2; return 2 ;;
+        esac
+    done
+    local out="out/ab/${material}_${arm//+/_}.neumip"
+    local cmd=("$TRAIN" "$dataset" --out "$out" --name "${material}_${arm//+/_}" --seed 1 --threads 1
+               --iterations 1000000 --batch 16384 --lr 3e-3 --final-lr 3e-4 --max-minutes "$minutes" --loss "$loss"
+               "${extra[@]}" --log "${out%.neumip}.csv" --checkpoint "out/ab/${material}_${arm//+/_}.ckpt")
+    echo "+ ${cmd[*]}"
+    "${cmd[@]}" > "${out%.neumip}.log" 2>&1
+}
+
+for material in "${materials[@]}"; do
+    pids=()
+    for arm in "${arms[@]}"; do run_arm "$material" "$arm" & pids+=($!); done
+    for pid in "${pids[@]}"; do wait "$pid"; done
+done
+folders=()
+for material in "${materials[@]}"; do
+    for arm in "${arms[@]}"; do folders+=("out/ab/${material}_${arm//+/_}.neumip"); done
+done
+/usr/bin/python3 scripts/plot_training.py --table "${folders[@]}"
