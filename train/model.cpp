@@ -112,7 +112,7 @@ torch::Tensor periodicBlur(const torch::Tensor& texture, int size, double sigma)
     return t.view({size, size, c}).transpose(0, 1).reshape({size * size, c});
 }
 
-torch::Tensor yuvExpShadow(const torch::Tensor& y) {
+torch::Tensor yuvExpShadow(const torch::Tensor& y, bool nonNegative) {
     static const torch::Tensor A = [] {
         auto a = torch::empty({3, 3});
         for (int r = 0; r < 3; ++r)
@@ -121,7 +121,8 @@ torch::Tensor yuvExpShadow(const torch::Tensor& y) {
     }();
     auto logRgb = torch::matmul(y.slice(1, 0, 3), A.t());
     auto shadow = layout::kShadowFloor + torch::sigmoid(y.slice(1, 3, 6));
-    return torch::relu((torch::exp(torch::clamp_max(logRgb, double(layout::kMaxLogRadiance))) - 1.0) * shadow);
+    auto rgb = (torch::exp(torch::clamp_max(logRgb, double(layout::kMaxLogRadiance))) - 1.0) * shadow;
+    return nonNegative ? torch::relu(rgb) : rgb;
 }
 
 NeuMipModel::NeuMipModel(const ModelOptions& options, uint64_t seed, double initStddev) : options_(options) {
@@ -191,7 +192,7 @@ void NeuMipModel::setOffsetFrozen(bool frozen) {
     if (frozen) offsetTexture_.mutable_grad() = torch::Tensor();
 }
 
-torch::Tensor NeuMipModel::forward(const QueryBatch& q) {
+torch::Tensor NeuMipModel::forward(const QueryBatch& q, bool nonNegative) {
     torch::Tensor uv = q.uv;
     auto woxy = q.wo.slice(1, 0, 2);
     if (options_.offset) {
@@ -215,7 +216,7 @@ torch::Tensor NeuMipModel::forward(const QueryBatch& q) {
         if (d == DirectionInput::Half) inputs.push_back(halfVectorXy(q.wi, q.wo));
     }
     inputs.push_back(v);
-    auto rgb = yuvExpShadow(decoder_->forward(torch::cat(inputs, 1)));
+    auto rgb = yuvExpShadow(decoder_->forward(torch::cat(inputs, 1)), nonNegative);
     return options_.decoderLayout.cosineFactored ? rgb * q.wi.slice(1, 2, 3) : rgb;
 }
 

@@ -21,7 +21,9 @@ public:
 
     // Linear RGB [B, 3]. Queries with wi.z <= 0 or wo.z <= 0 are not expected here (the trainer
     // never draws them; evaluate() returns 0 for them).
-    torch::Tensor forward(const QueryBatch& q);
+    // `nonNegative` false leaves out the head's final max(0, ·) (the log loss trains through it:
+    // a prediction below 0 would otherwise get no gradient and stay there).
+    torch::Tensor forward(const QueryBatch& q, bool nonNegative = true);
 
     // The offset texture as the networks see it: level 0 (blurred by the curriculum while
     // offsetBlurSigma > 0), coarser levels 2x2 box averages, L_off levels in all.
@@ -67,6 +69,6 @@ private:
 torch::Tensor periodicBlur(const torch::Tensor& texture, int size, double sigma);
 
 // The yuv_exp_shadow head of NEUMIP.md §5 with the boundedExp guard of docs/conventions.md.
-torch::Tensor yuvExpShadow(const torch::Tensor& y);
+torch::Tensor yuvExpShadow(const torch::Tensor& y, bool nonNegative = true);
 
 }  // namespace neumip::train

@@ -351,7 +351,9 @@ TrainResult train(const TrainOptions& optionsIn) {
         else
             drawBatch(batch, targets.train, o.seed, step);
         model.zero_grad(true);  // undefined grads: no fill, and a frozen tensor gets no Adam step
-        auto loss = lossOf(model.forward(batch.q), batch.target, o.loss);
+        // The log loss is the NeuMIP authors' comb1: on the head without its max(0, ·), which
+        // its clamp at -0.1 and its L1 term pull back up.
+        auto loss = lossOf(model.forward(batch.q, o.loss != Loss::Log), batch.target, o.loss);
         const double value = step == o.nonFiniteAtStep ? double(NAN) : loss.item<double>();
         if (!std::isfinite(value)) {
             result.stop = StopReason::NonFinite;
