@@ -5,10 +5,10 @@
 #include <fstream>
 #include <stdexcept>
 
-#include <OpenImageIO/imageio.h>
 #include <nlohmann/json.hpp>
 
 #include "imaging/image.h"
+#include "imaging/query_file.h"
 #include "reference/footprint_image.h"
 #include "reference/progress.h"
 #include "reference/random.h"
@@ -20,20 +20,6 @@ namespace {
 // never share a generator, so adding validation pairs does not change the training pairs.
 constexpr uint64_t kTrainDirections = 1, kValidationDirections = 2, kImageSamples = 3, kQueryDirections = 5,
                    kQuerySamples = 6;
-
-// The 11 channels of a query file, in their binding order (docs/dataset-format.md).
-const std::vector<std::string> kQueryChannels = {"u", "v", "wix", "wiy", "wiz", "wox", "woy", "woz", "M.R", "M.G", "M.B"};
-
-void writeQueryImage(const std::filesystem::path& file, const Image& image) {
-    auto out = OIIO::ImageOutput::create(file.string());
-    if (!out) throw std::runtime_error(file.string() + ": no EXR writer: " + OIIO::geterror());
-    OIIO::ImageSpec spec(image.width, image.height, image.channels, OIIO::TypeDesc::FLOAT);
-    spec.channelnames = kQueryChannels;
-    spec.attribute("compression", "zip");
-    spec.attribute("DateTime", "");
-    if (!out->open(file.string(), spec) || !out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data()) || !out->close())
-        throw std::runtime_error(file.string() + ": cannot write: " + out->geterror());
-}
 
 nlohmann::json commonIndex(const DatasetOptions& o, const MaterialSource& source) {
     nlohmann::json index;
@@ -84,7 +70,8 @@ DatasetReport writeDataset(const DatasetOptions& o, const std::filesystem::path&
         std::filesystem::create_directories(dir / "queries");
         for (int level = 0; level < o.levels; ++level) {
             const int n = o.resolution >> level;
-            Image image(n, o.buffers * n, int(kQueryChannels.size()));
+            Image image(n, o.buffers * n, kQueryChannels);
+            image.channelNames.assign(kQueryChannelNames.begin(), kQueryChannelNames.end());
             forEachRow(
                 o.buffers * n, o.threads,
                 [&](int row, RayCounter& counter) {
@@ -95,14 +82,14 @@ DatasetReport writeDataset(const DatasetOptions& o, const std::filesystem::path&
                         const glm::dvec3 m = estimateFootprint(scene, source, q.u, o.baseRadius / n, q.wo,
                                                                PatchLight::directional(q.wi), o.spp, o.bounces, o.sampler,
                                                                hashKey(samples, uint64_t(i), uint64_t(r)), counter);
-                        const float values[11] = {float(q.u.x), float(q.u.y), q.wi.x, q.wi.y, q.wi.z, q.wo.x, q.wo.y, q.wo.z,
+                        const float values[kQueryChannels] = {float(q.u.x), float(q.u.y), q.wi.x, q.wi.y, q.wi.z, q.wo.x, q.wo.y, q.wo.z,
                                                   float(m.x),   float(m.y),   float(m.z)};
-                        for (int c = 0; c < 11; ++c) image.at(i, row, c) = values[c];
+                        for (int c = 0; c < kQueryChannels; ++c) image.at(i, row, c) = values[c];
                     }
                 },
                 advance);
             const std::string name = "queries/level" + std::to_string(level) + ".exr";
-            writeQueryImage(dir / name, image);
+            writeImage(dir / name, image);
             if (o.fileWritten) o.fileWritten(dir / name);
             index["queries"].push_back({{"file", name}, {"level", level}, {"resolution", n}});
         }
