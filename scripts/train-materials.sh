@@ -6,23 +6,32 @@
 #   scripts/train-materials.sh variants       the report's size variants (materials/variants/)
 #
 # Environment: BUILD (build folder holding train/neumip-train, default build-train), THREADS
-# (default 1: measured faster than 2 on this machine, docs/training.md).
+# (default 1: measured faster than 2 on this machine, docs/training.md), PARALLEL=1 (train all
+# at once, one thread each, each with its log in out/train-NAME.log: on a 2-core machine every
+# run then gets the same share, and the budgets are training-time budgets), HIDDEN (network
+# width, default 25), RECIPE (default "--loss log --cosine-factored"), MINUTES_ALL (one budget
+# for all).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${BUILD:-build-train}
 THREADS=${THREADS:-1}
 TRAIN="$BUILD/train/neumip-train"
 
-# The shipped configuration: 256² pyramid, 8 levels, 7 channels, 4 x 25 networks (defaults).
-COMMON="--resolution 256 --base-radius 0.5 --levels 8 --seed 1 --threads $THREADS"
-COMMON+=" --iterations 30000 --batch 16384 --lr 3e-3 --final-lr 3e-4"
+# The shipped configuration: 256² pyramid, 8 levels, 7 channels, 4 x HIDDEN networks, and the
+# recipe the A/B of docs/training.md ("Recipe A/B") chose: query datasets (NAME_q), the
+# log-space loss, the cosine factored out of the decoder.
+HIDDEN=${HIDDEN:-25}
+COMMON="--resolution 256 --base-radius 0.5 --levels 8 --seed 1 --threads $THREADS --hidden $HIDDEN"
+COMMON+=" --iterations 1000000 --batch 16384 --lr 3e-3 --final-lr 3e-4"
+RECIPE=${RECIPE:---loss log --cosine-factored}
 
-declare -A DATASET=([cliff]=cliff [specular]=specular [wool]=wool [wool_twisted]=wool_twisted
-                    [wool_twisted_nooffset]=wool_twisted)
-declare -A EXTRA=([cliff]="" [specular]="--loss mse+l1" [wool]="" [wool_twisted]=""
-                  [wool_twisted_nooffset]="--no-offset")
-# Training-time budget in minutes: specular was still improving after 10 minutes.
-declare -A MINUTES=([cliff]=10 [specular]=20 [wool]=10 [wool_twisted]=10 [wool_twisted_nooffset]=10)
+declare -A DATASET=([cliff]=cliff_q [specular]=specular_q [wool]=wool_q [wool_twisted]=wool_twisted_q
+                    [wool_twisted_nooffset]=wool_twisted_q)
+declare -A EXTRA=([cliff]="$RECIPE" [specular]="$RECIPE" [wool]="$RECIPE" [wool_twisted]="$RECIPE"
+                  [wool_twisted_nooffset]="$RECIPE --no-offset")
+# Training-time budget in minutes (MINUTES overrides all).
+declare -A MINUTES=([cliff]=20 [specular]=20 [wool]=20 [wool_twisted]=20 [wool_twisted_nooffset]=20)
+if [ -n "${MINUTES_ALL:-}" ]; then for k in "${!MINUTES[@]}"; do MINUTES[$k]=$MINUTES_ALL; done; fi
 declare -A OUTDIR=()
 
 # Size variants of wool_twisted for the report's error-against-time plot (docs/report.md): the
@@ -40,7 +49,7 @@ done
 DATASET[wool_twisted_wide]=wool_twisted_wide
 declare -A DESCRIPTION=(
   [cliff]="Layered cliff rock heightfield, trained from the reference renderer (full NeuMIP model)"
-  [specular]="Smooth bumps of polished copper, trained with MSE + 0.1 L1 (full NeuMIP model)"
+  [specular]="Smooth bumps of polished copper (full NeuMIP model)"
   [wool]="Plain weave of straight red and cream yarns (full NeuMIP model)"
   [wool_twisted]="Plain weave of three-ply twisted yarns: deep relief and parallax (full NeuMIP model)"
   [wool_twisted_nooffset]="Twisted-yarn weave without the neural offset (the paper's baseline neural MBTF)"
@@ -54,14 +63,25 @@ declare -A DESCRIPTION=(
 names=("$@")
 [ ${#names[@]} -gt 0 ] || names=(cliff specular wool wool_twisted wool_twisted_nooffset)
 [ "${names[*]}" != variants ] || names=("${VARIANTS[@]}")
-mkdir -p docs/training "$BUILD/checkpoints" materials/variants
-for name in "${names[@]}"; do
-  [ -n "${DATASET[$name]+x}" ] || { echo "unknown material $name" >&2; exit 2; }
-  out="${OUTDIR[$name]:-materials}/$name.neumip"
-  cmd=("$TRAIN" "datasets/${DATASET[$name]}" --out "$out" --name "$name"
+mkdir -p docs/training "$BUILD/checkpoints" materials/variants out
+train_one() {  # NAME
+  local name=$1 out="${OUTDIR[$1]:-materials}/$1.neumip"
+  local cmd=("$TRAIN" "datasets/${DATASET[$name]}" --out "$out" --name "$name"
        --description "${DESCRIPTION[$name]}" $COMMON --channels "${CHANNELS[$name]:-7}" --max-minutes "${MINUTES[$name]}" ${EXTRA[$name]}
        --log "docs/training/$name.csv" --checkpoint "$BUILD/checkpoints/$name.ckpt")
   echo "+ ${cmd[*]}"
   "${cmd[@]}"
   /usr/bin/python3 scripts/plot_training.py "docs/training/$name.csv" "docs/training/$name.png" --title "$name"
+}
+for name in "${names[@]}"; do
+  [ -n "${DATASET[$name]+x}" ] || { echo "unknown material $name" >&2; exit 2; }
 done
+if [ -n "${PARALLEL:-}" ]; then
+  pids=()
+  for name in "${names[@]}"; do train_one "$name" > "out/train-$name.log" 2>&1 & pids+=($!); done
+  status=0
+  for pid in "${pids[@]}"; do wait "$pid" || status=1; done
+  for name in "${names[@]}"; do grep -v '^\[' "out/train-$name.log" | tail -2; done
+  exit $status
+fi
+for name in "${names[@]}"; do train_one "$name"; done
