@@ -8,7 +8,7 @@ target_include_directories(neumip_report_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(neumip_report_lib PUBLIC neumip_imaging neumip_scene neumip_material neumip_reference_lib fmt::fmt nlohmann_json::nlohmann_json)
 
 # The run itself: evaluation, timed frames and writers (they need the renderer and the classic bake).
-add_library(neumip_report_run STATIC evaluation.cpp timing_runs.cpp writers.cpp)
+add_library(neumip_report_run STATIC evaluation.cpp sphere_views.cpp timing_runs.cpp writers.cpp)
 target_link_libraries(neumip_report_run PUBLIC neumip_report_lib neumip_classic neumip_render)
 
 add_executable(neumip-report main.cpp)

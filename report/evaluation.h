@@ -49,6 +49,8 @@ struct Variant {
     std::vector<ErrorMeasures> levels;  // per pyramid level, mean over the flat direction pairs
     std::vector<Image> images;          // the view renders (kept for half vs float)
     std::vector<std::vector<Image>> levelImages;  // [pair][level]
+    std::vector<MaskedErrorMeasures> spheres;     // per sphere view (report/sphere_views.h)
+    std::vector<Image> sphereImages;              // the sphere renders
     FrameSeries timing;                 // the timed frames (report/timing_runs.h)
     std::string name() const { return variantName(kind); }
 };

@@ -3,7 +3,7 @@
 // times the variants side by side in one process; writes report.md and results.csv
 // (docs/report.md). The plot is drawn from the CSV by report/plot.py. The parts: variants.h (the
 // variants as data), evaluation.h (materials, references, errors), timing_runs.h (timed frames),
-// writers.h (CSV, Markdown, pictures).
+// writers.h (CSV, Markdown, pictures), sphere_views.h (the sphere views).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -18,6 +18,7 @@
 #include "gl/context.h"
 #include "report/evaluation.h"
 #include "report/reference_cache.h"
+#include "report/sphere_views.h"
 #include "report/timing_runs.h"
 #include "report/writers.h"
 
@@ -28,6 +29,8 @@ int main(int argc, char** argv) {
     CLI::App app{"Error against run time of the NeuMIP renderer's variants (docs/report.md)."};
     std::vector<std::string> materialFolders;
     std::string viewsFile = "scenes/evaluation/plane_views.json", flatFile = "scenes/evaluation/flat_levels.json";
+    std::string sphereFile = "scenes/evaluation/sphere_views.json";
+    bool onlySphere = false;
     std::string outFolder = "report", cacheFolder = "report/cache", backend = "osmesa", timingView = "tilt45_L45";
     ReferenceSettings ref;
     ref.binary = NEUMIP_REFERENCE;
@@ -38,6 +41,8 @@ int main(int argc, char** argv) {
     app.add_option("--materials", materialFolders, "trained material folders (default: materials/*.neumip, materials/variants/*.neumip)");
     app.add_option("--classic-rays", classicRays, "rays per texel and axis when baking the classic baseline's maps")->check(CLI::Range(1, 16));
     app.add_option("--views", viewsFile, "evaluation views (plane, orthographic)")->check(CLI::ExistingFile);
+    app.add_option("--sphere-views", sphereFile, "sphere views, measured where both alphas are 1 (empty: none)");
+    app.add_flag("--only-sphere", onlySphere, "the sphere views alone: no plane views, levels, pictures of them or timing");
     app.add_option("--flat", flatFile, "flat direction pairs for the per-level error")->check(CLI::ExistingFile);
     app.add_option("--out", outFolder, "where report.md and results.csv go");
     app.add_option("--cache", cacheFolder, "reference render cache");
@@ -70,6 +75,9 @@ int main(int argc, char** argv) {
         ref.folder = cacheFolder;
         ReferenceCache cache(ref);
         const std::vector<Shot> views = loadScene(viewsFile), flats = loadScene(flatFile);
+        if (onlySphere && sphereFile.empty()) throw std::runtime_error("--only-sphere without --sphere-views");
+        const std::vector<Shot> spheres = sphereFile.empty() ? std::vector<Shot>{} : loadScene(sphereFile);
+        checkSphereViews(spheres, sphereFile);
 
         auto context = gl::createContext(gl::parseBackend(backend));
         const std::string glName = fmt::format("{} ({}, {})", context->renderer(), context->backendName(), context->version());
@@ -81,13 +89,21 @@ int main(int argc, char** argv) {
         const std::vector<std::unique_ptr<MaterialEntry>> materials = loadMaterials(materialFolders, *context, classicRays);
         std::vector<Variant> variants = makeVariants(materials);
 
-        const References references = renderReferences(materials, views, flats, cache, noiseFloor);
+        const References references = onlySphere ? References{} : renderReferences(materials, views, flats, cache, noiseFloor);
+        const SphereReferences sphereReferences = renderSphereReferences(materials, spheres, cache, noiseFloor);
         std::fprintf(stderr, "references ready (%.0f s)\n", secondsSince(runStart));
 
         for (Variant& v : variants) {
-            evaluateErrors(v, views, flats, references);
-            std::fprintf(stderr, "error %s / %s: %.2f dB linear (%.0f s)\n", v.material->name.c_str(), v.name().c_str(),
-                         mean(v.views).psnrLinear, secondsSince(runStart));
+            if (!onlySphere) {
+                evaluateErrors(v, views, flats, references);
+                std::fprintf(stderr, "error %s / %s: %.2f dB linear (%.0f s)\n", v.material->name.c_str(), v.name().c_str(),
+                             mean(v.views).psnrLinear, secondsSince(runStart));
+            }
+            if (!spheres.empty()) {
+                evaluateSphereViews(v, spheres, sphereReferences);
+                std::fprintf(stderr, "sphere error %s / %s: %.2f dB linear, %.2f dB sRGB (%.0f s)\n", v.material->name.c_str(),
+                             v.name().c_str(), mean(v.spheres).error.psnrLinear, mean(v.spheres).error.psnrSrgb, secondsSince(runStart));
+            }
         }
 
         ReportResults results;
@@ -96,20 +112,27 @@ int main(int argc, char** argv) {
         results.views = &views;
         results.flats = &flats;
         results.references = &references;
-        // Per source: `tilt45_L45` lies inside the training directions, `top_l0_L12` outside.
-        results.pictures = writePictures(outFolder, materials, variants, views, references, {"tilt45_L45", "top_l0_L12"});
-        results.precision = comparePrecisions(variants, views, flats);
+        results.sphereViews = &spheres;
+        results.sphereReferences = &sphereReferences;
+        results.sphereViewsFile = sphereFile;
+        results.spheresOnly = onlySphere;
+        results.spherePictures = writeSpherePictures(outFolder, materials, variants, spheres, sphereReferences);
+        if (!onlySphere) {
+            // Per source: `tilt45_L45` lies inside the training directions, `top_l0_L12` outside.
+            results.pictures = writePictures(outFolder, materials, variants, views, references, {"tilt45_L45", "top_l0_L12"});
+            results.precision = comparePrecisions(variants, views, flats);
 
-        // Timing: the chosen view at timingSize², every variant interleaved, plus the floor; then
-        // what specialisation saves, on the first material with an offset module.
-        results.timing = {.frames = frames, .warmup = warmup, .size = timingSize};
-        results.floor = timeVariants(variants, *materials.front(), *timed, results.timing);
-        const auto withOffset = std::find_if(materials.begin(), materials.end(), [](auto& m) { return m->material.offset.has_value(); });
-        if (withOffset != materials.end()) {
-            results.specialisationMaterial = withOffset->get();
-            results.specialisation = timeSpecialisation(**withOffset, *timed, results.timing);
+            // Timing: the chosen view at timingSize², every variant interleaved, plus the floor; then
+            // what specialisation saves, on the first material with an offset module.
+            results.timing = {.frames = frames, .warmup = warmup, .size = timingSize};
+            results.floor = timeVariants(variants, *materials.front(), *timed, results.timing);
+            const auto withOffset = std::find_if(materials.begin(), materials.end(), [](auto& m) { return m->material.offset.has_value(); });
+            if (withOffset != materials.end()) {
+                results.specialisationMaterial = withOffset->get();
+                results.specialisation = timeSpecialisation(**withOffset, *timed, results.timing);
+            }
+            std::fprintf(stderr, "timing done (%.0f s)\n", secondsSince(runStart));
         }
-        std::fprintf(stderr, "timing done (%.0f s)\n", secondsSince(runStart));
 
         results.glName = glName;
         results.viewsFile = viewsFile;

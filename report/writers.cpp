@@ -69,28 +69,44 @@ void writeCsv(const fs::path& file, const ReportResults& results) {
                            csvField(level), csvField(e.psnrLinear), csvField(e.psnrSrgb), csvField(e.ssim), csvField(ms), csvField(cpu));
     };
     const double nan = std::nan("");
+    if (!results.spheresOnly) {
+        for (const Variant& v : variants) {
+            const MaterialEntry& m = *v.material;
+            const double ms = median(v.timing.wall), cpu = median(v.timing.cpu);
+            row(m.panel, m.name, v.name(), "mean", "all views", nan, nan, nan, mean(v.views), ms, cpu);
+            for (size_t k = 0; k < views.size(); ++k) {
+                Shot s = views[k];
+                row(m.panel, m.name, v.name(), "view", s.name, planeTiltDegrees(s), planeTexelsPerPixel(s, m.material.pyramid.resolution),
+                    planeShotLevel(s, m.material), v.views[k], nan, nan);
+            }
+            for (size_t l = 0; l < v.levels.size(); ++l)
+                row(m.panel, m.name, v.name(), "level", "flat pairs", nan, std::exp2(double(l)), double(l), v.levels[l], nan, nan);
+        }
+        for (const auto& [panel, n] : noise) {
+            row(panel, "reference", "reference, 2nd seed", "mean", "all views", nan, nan, nan, mean(n), nan, nan);
+            for (size_t k = 0; k < views.size(); ++k) row(panel, "reference", "reference, 2nd seed", "view", views[k].name, planeTiltDegrees(views[k]), nan, nan, n[k], nan, nan);
+        }
+        row("", "", "trivial shader", "floor", "", nan, nan, nan, {nan, nan, nan}, median(results.floor.wall), median(results.floor.cpu));
+        for (const SpecialisationScene& sc : specialisation) {
+            const MaterialEntry& m = *results.specialisationMaterial;
+            row(m.panel, m.name, "general shader", "specialisation", sc.name, nan, nan, nan, {nan, nan, nan}, median(sc.general.wall), median(sc.general.cpu));
+            row(m.panel, m.name, "specialised shader", "specialisation", sc.name, nan, nan, nan, {nan, nan, nan}, median(sc.specialised.wall),
+                median(sc.specialised.cpu));
+        }
+    }
+    if (!results.sphereViews || results.sphereViews->empty()) return;
+    // The sphere views, after every plane row: `sphere mean` and `sphere` rows, views named sphere_*.
+    const std::vector<Shot>& spheres = *results.sphereViews;
     for (const Variant& v : variants) {
         const MaterialEntry& m = *v.material;
-        const double ms = median(v.timing.wall), cpu = median(v.timing.cpu);
-        row(m.panel, m.name, v.name(), "mean", "all views", nan, nan, nan, mean(v.views), ms, cpu);
-        for (size_t k = 0; k < views.size(); ++k) {
-            Shot s = views[k];
-            row(m.panel, m.name, v.name(), "view", s.name, planeTiltDegrees(s), planeTexelsPerPixel(s, m.material.pyramid.resolution),
-                planeShotLevel(s, m.material), v.views[k], nan, nan);
-        }
-        for (size_t l = 0; l < v.levels.size(); ++l)
-            row(m.panel, m.name, v.name(), "level", "flat pairs", nan, std::exp2(double(l)), double(l), v.levels[l], nan, nan);
+        row(m.panel, m.name, v.name(), "sphere mean", "all sphere views", nan, nan, nan, mean(v.spheres).error, nan, nan);
+        for (size_t k = 0; k < spheres.size(); ++k)
+            row(m.panel, m.name, v.name(), "sphere", spheres[k].name, nan, nan, nan, v.spheres[k].error, nan, nan);
     }
-    for (const auto& [panel, n] : noise) {
-        row(panel, "reference", "reference, 2nd seed", "mean", "all views", nan, nan, nan, mean(n), nan, nan);
-        for (size_t k = 0; k < views.size(); ++k) row(panel, "reference", "reference, 2nd seed", "view", views[k].name, planeTiltDegrees(views[k]), nan, nan, n[k], nan, nan);
-    }
-    row("", "", "trivial shader", "floor", "", nan, nan, nan, {nan, nan, nan}, median(results.floor.wall), median(results.floor.cpu));
-    for (const SpecialisationScene& sc : specialisation) {
-        const MaterialEntry& m = *results.specialisationMaterial;
-        row(m.panel, m.name, "general shader", "specialisation", sc.name, nan, nan, nan, {nan, nan, nan}, median(sc.general.wall), median(sc.general.cpu));
-        row(m.panel, m.name, "specialised shader", "specialisation", sc.name, nan, nan, nan, {nan, nan, nan}, median(sc.specialised.wall),
-            median(sc.specialised.cpu));
+    for (const auto& [panel, n] : results.sphereReferences->noise) {
+        row(panel, "reference", "reference, 2nd seed", "sphere mean", "all sphere views", nan, nan, nan, mean(n).error, nan, nan);
+        for (size_t k = 0; k < spheres.size(); ++k)
+            row(panel, "reference", "reference, 2nd seed", "sphere", spheres[k].name, nan, nan, nan, n[k].error, nan, nan);
     }
 }
 
@@ -116,6 +132,7 @@ public:
                           "({:.0f} s rendering)\n", ref.spp, ref.bounces, results.referencesRendered, results.referencesReused, results.referenceSeconds)
            << fmt::format("- Error: {} plane views at {}x{} (`{}`), per-level error on {} flat direction pairs (`{}`)\n", views.size(),
                           views.front().width, views.front().height, viewsFile, flats.size(), flatFile)
+           << sphereLine()
            << fmt::format("- Run time: median wall-clock ms/frame (glFinish included) over {} interleaved frames at {}², view `{}`, "
                           "scene constants folded; CPU: process CPU ms/frame (all llvmpipe threads)\n", frames, timingSize, timingView)
            << fmt::format("- `neumip-report` ran {:.0f} s\n\n", runSeconds)
@@ -286,6 +303,80 @@ public:
         md << "\n";
     }
 
+    std::string sphereLine() const {
+        if (!results.sphereViews || results.sphereViews->empty()) return "";
+        const Shot& s = results.sphereViews->front();
+        return fmt::format("- Sphere views: {} shots of the unit sphere at {}x{} (`{}`), measured where both alphas are 1 (section \"Sphere views\")\n",
+                           results.sphereViews->size(), s.width, s.height, results.sphereViewsFile);
+    }
+    // Sphere-only runs (--only-sphere): the settings, then the sphere section.
+    void sphereSummary() {
+        md << "# Sphere views\n\n"
+           << "Generated by `neumip-report --only-sphere` (docs/report.md): the sphere views alone, no plane views, levels or timing; "
+              "every number below is in `results.csv`.\n\n"
+           << fmt::format("- GL: {}\n", glName)
+           << fmt::format("- Reference: `neumip-reference render`, {} paths per pixel, {} indirect bounce(s); {} renders made, {} taken from the cache "
+                          "({:.0f} s rendering)\n", ref.spp, ref.bounces, results.referencesRendered, results.referencesReused, results.referenceSeconds)
+           << fmt::format("- `neumip-report` ran {:.0f} s\n\n", runSeconds);
+    }
+    // NeuMIP on the unit sphere against the reference, over the pixels both cover fully.
+    void sphereViews() {
+        if (!results.sphereViews || results.sphereViews->empty()) return;
+        const std::vector<Shot>& spheres = *results.sphereViews;
+        const auto& sphereNoise = results.sphereReferences->noise;
+        auto vec = [](glm::vec3 v) { return fmt::format("({:.3g}, {:.3g}, {:.3g})", v.x, v.y, v.z); };
+        md << "## Sphere views\n\n"
+           << fmt::format("The unit sphere (`mesh: sphere`, uv_scale ({:g}, {:g})) at {}x{} (`{}`), rendered by the GL renderer "
+                          "as the plane views are and by `neumip-reference render` (same spp, cache and seeds). Measured only over the pixels "
+                          "that both alphas put wholly on the sphere: alpha 1 in the GL render (1 on the tessellated mesh, 0 elsewhere) and "
+                          "alpha 1 in the reference (its alpha is the fraction of the pixel filter's samples that meet the analytic sphere). "
+                          "PSNR over those pixels, SSIM over the 11 x 11 windows that lie wholly inside them. Both renderers treat each "
+                          "shading point as a flat patch (the locally flat base assumption), so this measures NeuMIP's fit on a curved "
+                          "surface, not the error of that assumption; near the silhouette and the poles the assumption itself fails "
+                          "(docs/report.md, \"Sphere views\").\n\n",
+                          spheres.front().uvScale.x, spheres.front().uvScale.y, spheres.front().width, spheres.front().height,
+                          results.sphereViewsFile)
+           << "| view | camera (position → target, fov) | light | pixels compared | SSIM windows |\n|---|---|---|---:|---:|\n";
+        const Variant* first = nullptr;
+        for (const Variant& v : variants)
+            if (v.kind == VariantKind::NeuMip) {
+                first = &v;
+                break;
+            }
+        for (size_t k = 0; k < spheres.size(); ++k) {
+            const Shot& s = spheres[k];
+            const std::string light = s.light.type == Light::Type::Point
+                                          ? fmt::format("point at {}, I = {:g}", vec(s.light.position), s.light.intensity)
+                                          : fmt::format("directional toward {}, E = {:g}", vec(s.light.direction), s.light.intensity);
+            md << fmt::format("| {} | {} → {}, {:g}° | {} | {} | {} |\n", s.name, vec(s.camera.position), vec(s.camera.target), s.camera.fovDeg,
+                              light, first ? fmt::format("{} of {}", first->spheres[k].pixels, s.width * s.height) : std::string(),
+                              first ? fmt::format("{}", first->spheres[k].ssimWindows) : std::string());
+        }
+        md << fmt::format("\n(pixels and windows of `{}`'s NeuMIP render against its reference; the mask follows the geometry and where the "
+                          "reference's pixel-filter samples fell.)\n\n", first ? first->material->name : std::string("–"));
+        md << "Per variant: the mean over the sphere views (linear PSNR, sRGB PSNR, SSIM), then linear PSNR (dB) per view.\n\n"
+           << "| material | variant | PSNR linear | PSNR sRGB | SSIM |";
+        for (const Shot& s : spheres) md << " " << s.name << " |";
+        md << "\n|---|---|---:|---:|---:|";
+        for (size_t k = 0; k < spheres.size(); ++k) md << "---:|";
+        md << "\n";
+        auto line = [&](const std::string& material, const std::string& variant, const std::vector<MaskedErrorMeasures>& e) {
+            const ErrorMeasures m = mean(e).error;
+            md << fmt::format("| {} | {} | {:.2f} | {:.2f} | {:.4f} |", material, variant, m.psnrLinear, m.psnrSrgb, m.ssim);
+            for (const MaskedErrorMeasures& x : e) md << fmt::format(" {:.2f} |", x.error.psnrLinear);
+            md << "\n";
+        };
+        for (const Variant& v : variants)
+            if (!variantInfo(v.kind).sameImagesAsNeuMip) line(v.material->name, v.name(), v.spheres);
+        for (const auto& [panel, n] : sphereNoise) line(panel + " (source)", "reference, 2nd seed", n);
+        md << "\n";
+        if (!results.spherePictures.empty()) {
+            md << "Each picture: reference | NeuMIP | offset off | classic POM (those the material has; tone-mapped) | the compared pixels "
+                  "(white; grey: alpha 1 in one image only).\n\n";
+            for (const std::string& file : results.spherePictures) md << fmt::format("`{}`\n\n![{}]({})\n\n", file, file, file);
+        }
+    }
+
 private:
     std::ostream& md;
     const ReportResults& results;
@@ -307,12 +398,18 @@ private:
 void writeMarkdown(const fs::path& file, const ReportResults& results) {
     std::ofstream out(file);
     Markdown md(out, results);
+    if (results.spheresOnly) {
+        md.sphereSummary();
+        md.sphereViews();
+        return;
+    }
     md.summary();
     md.specialisationTable();
     md.trainingDirections();
     md.sizes();
     md.pictureList();
     md.perViewAndLevel();
+    md.sphereViews();
 }
 
 }  // namespace neumip

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "report/evaluation.h"
+#include "report/sphere_views.h"
 #include "report/timing_runs.h"
 
 namespace neumip {
@@ -22,6 +23,12 @@ struct ReportResults {
     const MaterialEntry* specialisationMaterial = nullptr;
     PrecisionGap precision;
     std::vector<std::string> pictures;                  // relative to the output folder
+    // The sphere views (report/sphere_views.h); empty without them.
+    const std::vector<Shot>* sphereViews = nullptr;
+    const SphereReferences* sphereReferences = nullptr;
+    std::vector<std::string> spherePictures;            // relative to the output folder
+    std::string sphereViewsFile;
+    bool spheresOnly = false;                           // --only-sphere: no plane views, levels or timing
     // How it was made.
     std::string glName, viewsFile, flatFile, timingView;
     TimingSettings timing;
@@ -42,7 +49,9 @@ std::string csvText(const std::string& text);
 std::string csvField(double value);
 
 // One row per (variant, view), per (variant, level), the per-variant means, the reference noise,
-// the floor and the specialisation scenes.
+// the floor and the specialisation scenes; then the sphere views: row `sphere` per (variant,
+// sphere view) and `sphere mean` per variant (view names start with `sphere_`), the reference
+// noise among them. With spheresOnly, the sphere rows alone.
 void writeCsv(const std::filesystem::path& file, const ReportResults& results);
 void writeMarkdown(const std::filesystem::path& file, const ReportResults& results);
 

@@ -1,7 +1,7 @@
 if(NOT TARGET neumip_report_lib)
   return()
 endif()
-add_executable(report_tests ssim_test.cpp reference_key_test.cpp shot_level_test.cpp variants_test.cpp)
+add_executable(report_tests ssim_test.cpp masked_error_test.cpp reference_key_test.cpp shot_level_test.cpp variants_test.cpp)
 target_compile_definitions(report_tests PRIVATE NEUMIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(report_tests PRIVATE neumip_report_run GTest::gtest_main)
 gtest_discover_tests(report_tests DISCOVERY_TIMEOUT 60)
