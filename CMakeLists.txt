@@ -27,6 +27,7 @@ find_package(GTest REQUIRED)
 
 enable_testing()
 
+add_subdirectory(json)
 add_subdirectory(imaging)
 add_subdirectory(material)
 add_subdirectory(model)

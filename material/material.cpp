@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "json/field_reader.h"
 #include "material/texture_io.h"
 
 namespace neumip {
@@ -19,100 +20,48 @@ int Mlp::multiplyAdds() const {
 
 namespace {
 
-// Field access that names the file and the JSON path of whatever is wrong.
-struct Fields {
-    std::string file;
-    [[noreturn]] void fail(const std::string& path, const std::string& what) const {
-        throw MaterialError(fmt::format("{}: field \"{}\": {}", file, path, what));
-    }
-    const json& get(const json& object, const std::string& parent, const char* key) const {
-        const std::string path = parent.empty() ? key : parent + "." + key;
-        if (!object.is_object()) fail(parent, "must be an object");
-        auto it = object.find(key);
-        if (it == object.end()) fail(path, "missing");
-        return *it;
-    }
-    // Refuses keys the format does not have (a misspelt key would otherwise be ignored).
-    void onlyKeys(const json& object, const std::string& parent, std::initializer_list<const char*> known) const {
-        if (!object.is_object()) fail(parent, "must be an object");
-        for (auto it = object.begin(); it != object.end(); ++it) {
-            bool found = false;
-            for (const char* k : known) found = found || it.key() == k;
-            if (!found) fail(parent.empty() ? it.key() : parent + "." + it.key(), "unknown key");
+Mlp readNetwork(const JsonField& v) {
+    if (v.size() == 0) v.fail("must be a non-empty list of layers");
+    Mlp mlp;
+    for (size_t k = 0; k < v.size(); ++k) {
+        const JsonField l = v[k];
+        l.onlyKeys({"weight", "bias"});
+        const JsonField w = l["weight"];
+        if (w.size() == 0) w.fail("must be a non-empty list of rows");
+        DenseLayer layer;
+        layer.outputs = int(w.size());
+        for (size_t o = 0; o < w.size(); ++o) {
+            std::vector<float> row = w[o].numbers();
+            if (o == 0) layer.inputs = int(row.size());
+            if (int(row.size()) != layer.inputs || row.empty())
+                w[o].fail(fmt::format("has {} columns, row 0 has {}", row.size(), layer.inputs));
+            layer.weight.insert(layer.weight.end(), row.begin(), row.end());
         }
+        layer.bias = l["bias"].numbers();
+        if (int(layer.bias.size()) != layer.outputs)
+            l.child("bias").fail(fmt::format("has {} values, the weight has {} rows", layer.bias.size(), layer.outputs));
+        if (!mlp.layers.empty() && mlp.layers.back().outputs != layer.inputs)
+            w.fail(fmt::format("takes {} inputs, the previous layer gives {}", layer.inputs, mlp.layers.back().outputs));
+        mlp.layers.push_back(std::move(layer));
     }
-    int integer(const json& object, const std::string& parent, const char* key) const {
-        const json& v = get(object, parent, key);
-        if (!v.is_number_integer()) fail(parent.empty() ? key : parent + "." + key, "must be an integer");
-        return v.get<int>();
-    }
-    float number(const json& object, const std::string& parent, const char* key) const {
-        const json& v = get(object, parent, key);
-        const std::string path = parent.empty() ? key : parent + "." + key;
-        if (!v.is_number()) fail(path, "must be a number");
-        const double d = v.get<double>();
-        if (!std::isfinite(d)) fail(path, "must be finite");
-        return float(d);
-    }
-    std::string string(const json& object, const std::string& parent, const char* key) const {
-        const json& v = get(object, parent, key);
-        if (!v.is_string()) fail(parent.empty() ? key : parent + "." + key, "must be a string");
-        return v.get<std::string>();
-    }
-    std::vector<float> numbers(const json& v, const std::string& path) const {
-        if (!v.is_array()) fail(path, "must be an array of numbers");
-        std::vector<float> out;
-        out.reserve(v.size());
-        for (size_t i = 0; i < v.size(); ++i) {
-            if (!v[i].is_number()) fail(fmt::format("{}[{}]", path, i), "must be a number");
-            const double d = v[i].get<double>();
-            if (!std::isfinite(d)) fail(fmt::format("{}[{}]", path, i), "is NaN or infinite");
-            out.push_back(float(d));
-        }
-        return out;
-    }
-    Mlp network(const json& v, const std::string& path) const {
-        if (!v.is_array() || v.empty()) fail(path, "must be a non-empty list of layers");
-        Mlp mlp;
-        for (size_t k = 0; k < v.size(); ++k) {
-            const std::string lp = fmt::format("{}[{}]", path, k);
-            const json& w = get(v[k], lp, "weight");
-            if (!w.is_array() || w.empty()) fail(lp + ".weight", "must be a non-empty list of rows");
-            DenseLayer layer;
-            layer.outputs = int(w.size());
-            for (size_t o = 0; o < w.size(); ++o) {
-                std::vector<float> row = numbers(w[o], fmt::format("{}.weight[{}]", lp, o));
-                if (o == 0) layer.inputs = int(row.size());
-                if (int(row.size()) != layer.inputs || row.empty())
-                    fail(fmt::format("{}.weight[{}]", lp, o), fmt::format("has {} columns, row 0 has {}", row.size(), layer.inputs));
-                layer.weight.insert(layer.weight.end(), row.begin(), row.end());
-            }
-            layer.bias = numbers(get(v[k], lp, "bias"), lp + ".bias");
-            if (int(layer.bias.size()) != layer.outputs)
-                fail(lp + ".bias", fmt::format("has {} values, the weight has {} rows", layer.bias.size(), layer.outputs));
-            if (!mlp.layers.empty() && mlp.layers.back().outputs != layer.inputs)
-                fail(lp + ".weight", fmt::format("takes {} inputs, the previous layer gives {}", layer.inputs,
-                                                 mlp.layers.back().outputs));
-            mlp.layers.push_back(std::move(layer));
-        }
-        return mlp;
-    }
-};
+    return mlp;
+}
 
 bool isPowerOfTwo(int n) { return n > 0 && (n & (n - 1)) == 0; }
 
 // Reads a latent texture file and checks it against its JSON description.
-LatentPyramid readPyramid(const fs::path& folder, const json& desc, const std::string& key, const Fields& f) {
-    const fs::path file = folder / f.string(desc, key, "file");
+LatentPyramid readPyramid(const fs::path& folder, const JsonField& desc) {
+    const std::string& key = desc.path();
+    const fs::path file = folder / desc["file"].string();
     LatentPyramid p;
-    p.resolution = f.integer(desc, key, "resolution");
-    const int levels = f.integer(desc, key, "levels");
-    p.channels = f.integer(desc, key, "channels");
-    if (!isPowerOfTwo(p.resolution)) f.fail(key + ".resolution", fmt::format("{} is not a power of two", p.resolution));
+    p.resolution = desc["resolution"].integer();
+    const int levels = desc["levels"].integer();
+    p.channels = desc["channels"].integer();
+    if (!isPowerOfTwo(p.resolution)) desc.child("resolution").fail(fmt::format("{} is not a power of two", p.resolution));
     if (levels < 1 || (p.resolution >> (levels - 1)) < 1)
-        f.fail(key + ".levels", fmt::format("{} levels do not fit resolution {}", levels, p.resolution));
+        desc.child("levels").fail(fmt::format("{} levels do not fit resolution {}", levels, p.resolution));
     if (p.channels < 1 || p.channels > layout::kMaxLatentChannels)
-        f.fail(key + ".channels", fmt::format("{} is not in 1..{}", p.channels, layout::kMaxLatentChannels));
+        desc.child("channels").fail(fmt::format("{} is not in 1..{}", p.channels, layout::kMaxLatentChannels));
     std::vector<Texture> mips = readMipmappedExr(file);
     if (int(mips.size()) < levels)
         throw MaterialError(fmt::format("{}: has {} MIP levels, field \"{}.levels\" says {}", file.string(), mips.size(), key, levels));
@@ -190,60 +139,51 @@ void validateMaterial(const Material& m, const std::string& where) {
 Material loadMaterial(const fs::path& folder) {
     if (!fs::is_directory(folder)) throw MaterialError(folder.string() + ": material folder not found");
     const fs::path file = folder / "material.json";
-    std::ifstream stream(file);
-    if (!stream) throw MaterialError(file.string() + ": file not found");
-    json j;
-    try {
-        j = json::parse(stream);
-    } catch (const json::parse_error& e) {
-        throw MaterialError(fmt::format("{}: not valid JSON: {}", file.string(), e.what()));
-    }
-    const Fields f{file.string()};
-    if (f.string(j, "", "format") != "neumip-material") f.fail("format", "must be \"neumip-material\"");
-    const int version = f.integer(j, "", "version");
+    const json j = readJsonFile(file, raiseError<MaterialError>);
+    const JsonField root(file.string(), raiseError<MaterialError>, j);
+    if (root["format"].string() != "neumip-material") root.child("format").fail("must be \"neumip-material\"");
+    const int version = root["version"].integer();
     if (version < 1 || version > kMaterialVersion)
-        f.fail("version", fmt::format("{} is not supported (1..{})", version, kMaterialVersion));
-    f.onlyKeys(j, "", {"format", "version", "name", "description", "base_radius", "pyramid", "offset", "decoder", "training"});
-    f.onlyKeys(f.get(j, "", "pyramid"), "pyramid", {"file", "resolution", "levels", "channels"});
+        root.child("version").fail(fmt::format("{} is not supported (1..{})", version, kMaterialVersion));
+    root.onlyKeys({"format", "version", "name", "description", "base_radius", "pyramid", "offset", "decoder", "training"});
+    root["pyramid"].onlyKeys({"file", "resolution", "levels", "channels"});
 
     Material m;
     m.folder = folder;
-    m.name = f.string(j, "", "name");
-    if (j.contains("description")) m.description = f.string(j, "", "description");
-    m.baseRadius = f.number(j, "", "base_radius");
-    m.pyramid = readPyramid(folder, f.get(j, "", "pyramid"), "pyramid", f);
+    m.name = root["name"].string();
+    if (auto d = root.find("description")) m.description = d->string();
+    m.baseRadius = float(root["base_radius"].number());
+    m.pyramid = readPyramid(folder, root["pyramid"]);
 
-    const json& offset = f.get(j, "", "offset");
-    if (!offset.is_null()) {
-        f.onlyKeys(offset, "offset", {"file", "resolution", "levels", "channels", "min_cos", "network"});
+    const JsonField offset = root["offset"];
+    if (!offset.isNull()) {
+        offset.onlyKeys({"file", "resolution", "levels", "channels", "min_cos", "network"});
         OffsetModule o;
-        o.texture = readPyramid(folder, offset, "offset", f);
-        o.minCos = f.number(offset, "offset", "min_cos");
-        o.network = f.network(f.get(offset, "offset", "network"), "offset.network");
+        o.texture = readPyramid(folder, offset);
+        o.minCos = float(offset["min_cos"].number());
+        o.network = readNetwork(offset["network"]);
         m.offset = std::move(o);
     }
-    const json& decoder = f.get(j, "", "decoder");
-    m.decoder = f.network(f.get(decoder, "decoder", "network"), "decoder.network");
-    const std::string head = f.string(decoder, "decoder", "head");
+    const JsonField decoder = root["decoder"];
+    m.decoder = readNetwork(decoder["network"]);
+    const std::string head = decoder["head"].string();
     if (!layout::parseHead(head, m.head))
-        f.fail("decoder.head", fmt::format("unknown head \"{}\" (known: yuv_exp_shadow, rgb)", head));
+        decoder.child("head").fail(fmt::format("unknown head \"{}\" (known: yuv_exp_shadow, rgb)", head));
     if (version == 1) {
-        f.onlyKeys(decoder, "decoder", {"network", "head"});
+        decoder.onlyKeys({"network", "head"});
     } else {
         // Version 2 declares the decoder's direction inputs and whether the cosine is factored out.
-        f.onlyKeys(decoder, "decoder", {"network", "head", "inputs", "cosine_factored"});
-        const json& inputs = f.get(decoder, "decoder", "inputs");
-        if (!inputs.is_array()) f.fail("decoder.inputs", "must be a list of direction names (wi, wo, half)");
+        decoder.onlyKeys({"network", "head", "inputs", "cosine_factored"});
+        const JsonField inputs = decoder["inputs"];
+        if (!inputs.value().is_array()) inputs.fail("must be a list of direction names (wi, wo, half)");
         m.decoderLayout.directions.clear();
         for (size_t k = 0; k < inputs.size(); ++k) {
             DirectionInput d;
-            if (!inputs[k].is_string() || !layout::parseDirectionInput(inputs[k].get<std::string>(), d))
-                f.fail(fmt::format("decoder.inputs[{}]", k), "must be \"wi\", \"wo\" or \"half\"");
+            if (!inputs[k].value().is_string() || !layout::parseDirectionInput(inputs[k].string(), d))
+                inputs[k].fail("must be \"wi\", \"wo\" or \"half\"");
             m.decoderLayout.directions.push_back(d);
         }
-        const json& factored = f.get(decoder, "decoder", "cosine_factored");
-        if (!factored.is_boolean()) f.fail("decoder.cosine_factored", "must be true or false");
-        m.decoderLayout.cosineFactored = factored.get<bool>();
+        m.decoderLayout.cosineFactored = decoder["cosine_factored"].boolean();
     }
     if (j.contains("training")) m.training = j["training"];
     validateMaterial(m, file.string());

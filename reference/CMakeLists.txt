@@ -18,7 +18,7 @@ add_library(neumip_reference_lib STATIC
   benchmark.cpp
   scene_render.cpp)
 target_include_directories(neumip_reference_lib PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(neumip_reference_lib PUBLIC neumip_imaging neumip_scene embree nlohmann_json::nlohmann_json glm::glm Threads::Threads)
+target_link_libraries(neumip_reference_lib PUBLIC neumip_imaging neumip_scene embree nlohmann_json::nlohmann_json glm::glm Threads::Threads PRIVATE neumip_json)
 
 add_executable(neumip-reference main.cpp)
 target_link_libraries(neumip-reference PRIVATE neumip_reference_lib CLI11::CLI11)

@@ -13,6 +13,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
 
+#include "json/field_reader.h"
 #include "reference/footprint_image.h"
 #include "reference/progress.h"
 #include "scene/footprint.h"
@@ -126,25 +127,19 @@ std::filesystem::path resolveSourcePath(const std::filesystem::path& material) {
     else if (material.filename() == "material.json") folder = material.parent_path();
     else return material;  // a material source
     const fs::path file = folder / "material.json";
-    std::ifstream in(file);
-    if (!in) throw std::runtime_error(file.string() + ": cannot open");
-    nlohmann::json doc;
-    try {
-        doc = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::exception& e) {
-        throw std::runtime_error(file.string() + ": not valid JSON: " + e.what());
-    }
-    if (!doc.contains("training") || !doc["training"].is_object() || !doc["training"].contains("source") ||
-        !doc["training"]["source"].is_string() || doc["training"]["source"].get<std::string>().empty())
-        throw std::runtime_error(file.string() + ": field 'training.source': missing; the reference renderer needs the material source");
-    const fs::path source = doc["training"]["source"].get<std::string>();
+    // Only the training provenance is read here (the renderer's loader, material/, checks the rest).
+    const nlohmann::json doc = readJsonFile(file, raiseError<std::runtime_error>);
+    const JsonField root(file.string(), raiseError<std::runtime_error>, doc);
+    const JsonField field = root.object().child("training").child("source");
+    if (!field.value().is_string() || field.string().empty())
+        field.fail("missing; the reference renderer needs the material source");
+    const fs::path source = field.string();
     if (source.is_absolute()) return source;
     for (fs::path dir = fs::absolute(folder); ; dir = dir.parent_path()) {
         if (fs::is_regular_file(dir / source)) return dir / source;
         if (dir == dir.parent_path()) break;
     }
-    throw std::runtime_error(file.string() + ": field 'training.source': " + source.string() +
-                             " found neither in the folder nor in any folder above it");
+    field.fail(source.string() + " found neither in the folder nor in any folder above it");
 }
 
 Image renderShot(const Shot& shot, const PeriodicScene& scene, const MaterialSource& source, const RenderOptions& o,

@@ -5,7 +5,7 @@ if(NOT NEUMIP_BUILD_REFERENCE)
 endif()
 add_library(neumip_report_lib STATIC ssim.cpp error_measures.cpp reference_cache.cpp shot_level.cpp variants.cpp)
 target_include_directories(neumip_report_lib PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(neumip_report_lib PUBLIC neumip_imaging neumip_scene neumip_material neumip_reference_lib fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(neumip_report_lib PUBLIC neumip_imaging neumip_scene neumip_material neumip_reference_lib neumip_json fmt::fmt nlohmann_json::nlohmann_json)
 
 # The run itself: evaluation, timed frames and writers (they need the renderer and the classic bake).
 add_library(neumip_report_run STATIC evaluation.cpp sphere_views.cpp timing_runs.cpp writers.cpp)

@@ -4,13 +4,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 
 #include <fmt/format.h>
 
 #include "classic/classic_bake.h"
 #include "imaging/metrics.h"
 #include "imaging/periodic_blur.h"
+#include "json/field_reader.h"
 #include "reference/scene_render.h"
 
 namespace neumip {
@@ -179,11 +179,12 @@ PrecisionGap comparePrecisions(const std::vector<Variant>& variants, const std::
 std::optional<double> trainingDiskRadius(const Material& material) {
     const nlohmann::json& t = material.training;
     if (!t.is_object() || !t.contains("dataset") || !t["dataset"].is_string()) return std::nullopt;
-    std::ifstream in(fs::path(t["dataset"].get<std::string>()) / "dataset.json");
-    if (!in) return std::nullopt;
-    const nlohmann::json d = nlohmann::json::parse(in, nullptr, false);
-    if (!d.is_object() || !d.contains("max_disk_radius") || !d["max_disk_radius"].is_number()) return std::nullopt;
-    return d["max_disk_radius"].get<double>();
+    const fs::path file = fs::path(t["dataset"].get<std::string>()) / "dataset.json";
+    if (!fs::exists(file)) return std::nullopt;  // the training data need not be at hand
+    const nlohmann::json d = readJsonFile(file, raiseError<std::runtime_error>);
+    const JsonField radius = JsonField(file.string(), raiseError<std::runtime_error>, d).object().child("max_disk_radius");
+    if (radius.isNull()) return std::nullopt;  // a dataset that does not record it
+    return radius.number(0.0, 1.0);
 }
 
 }  // namespace neumip

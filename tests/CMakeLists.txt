@@ -1,6 +1,6 @@
 include(GoogleTest)
 # Each area keeps its tests in its own subfolder.
-foreach(area material model scene render stability report viewer)
+foreach(area json material model scene render stability report viewer)
   add_subdirectory(${area})
 endforeach()
 if(NEUMIP_BUILD_REFERENCE)

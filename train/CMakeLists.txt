@@ -6,7 +6,7 @@ add_library(neumip_train STATIC
   bench.cpp)
 target_include_directories(neumip_train PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(neumip_train PUBLIC neumip_material neumip_imaging ${TORCH_LIBRARIES} fmt::fmt
-  nlohmann_json::nlohmann_json glm::glm ${CMAKE_DL_LIBS})
+  nlohmann_json::nlohmann_json glm::glm ${CMAKE_DL_LIBS} PRIVATE neumip_json neumip_timing)
 # LibTorch's headers trip -Wextra in ways that are not ours.
 target_compile_options(neumip_train PRIVATE -Wno-unused-parameter)
 

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <fstream>
 #include <thread>
 
 #include <fmt/format.h>
@@ -11,30 +10,19 @@
 
 #include "imaging/image.h"
 #include "imaging/periodic_blur.h"
+#include "json/field_reader.h"
 
 namespace neumip::train {
 namespace {
 
 using nlohmann::json;
 
-[[noreturn]] void fail(const std::filesystem::path& file, const std::string& what) {
-    throw DatasetError(fmt::format("{}: {}", file.string(), what));
-}
-
-const json& field(const json& object, const char* key, const std::filesystem::path& file, const std::string& where) {
-    if (!object.is_object() || !object.contains(key)) fail(file, fmt::format("missing \"{}\"{}", key, where));
-    return object.at(key);
-}
-
-glm::vec3 direction(const json& value, const std::filesystem::path& file, const std::string& where) {
-    if (!value.is_array() || value.size() != 3 || !value[0].is_number() || !value[1].is_number() ||
-        !value[2].is_number())
-        fail(file, where + " is not an array of 3 numbers");
-    const glm::vec3 w(value[0].get<float>(), value[1].get<float>(), value[2].get<float>());
+glm::vec3 direction(const JsonField& value) {
+    if (!value.value().is_array() || value.size() != 3) value.fail("must be an array of 3 numbers");
+    const glm::vec3 w(float(value[size_t(0)].number()), float(value[size_t(1)].number()), float(value[size_t(2)].number()));
     // Directions are written as unit vectors; 1e-3 allows for printing them with few digits.
-    if (!std::isfinite(w.x + w.y + w.z) || std::abs(glm::length(w) - 1.0f) > 1e-3f)
-        fail(file, where + " is not a unit vector");
-    if (w.z <= 0.0f) fail(file, where + " points below the surface (z <= 0)");
+    if (!std::isfinite(w.x + w.y + w.z) || std::abs(glm::length(w) - 1.0f) > 1e-3f) value.fail("is not a unit vector");
+    if (w.z <= 0.0f) value.fail("points below the surface (z <= 0)");
     return w;
 }
 
@@ -83,91 +71,77 @@ std::vector<float> readQueries(const QueryFile& q, int buffers) {
 
 Dataset readDataset(const std::filesystem::path& folder) {
     const std::filesystem::path file = folder / "dataset.json";
-    std::ifstream in(file);
-    if (!in) fail(file, "cannot open (is this a dataset folder written by `neumip-reference dataset`?)");
-    json doc;
-    try {
-        in >> doc;
-    } catch (const json::exception& e) {
-        fail(file, fmt::format("not valid JSON: {}", e.what()));
+    const json doc = readJsonFile(file, raiseError<DatasetError>,
+                                  " (is this a dataset folder written by `neumip-reference dataset`?)");
+    const JsonField root(file.string(), raiseError<DatasetError>, doc);
+    if (root.object()["format"].value() != "neumip-dataset") root.child("format").fail("must be \"neumip-dataset\"");
+    const int version = root["version"].integer();
+    if (version != 1 && version != 2) root.child("version").fail(fmt::format("{} is not supported (1 or 2)", version));
+    Dataset dataset;
+    const std::string kind = version == 2 ? root["kind"].string() : "images";
+    if (kind == "queries") dataset.kind = DatasetKind::Queries;
+    else if (kind != "images") root.child("kind").fail("must be \"images\" or \"queries\"");
+    // The keys reference/dataset.cpp writes (a query dataset adds its levels and files).
+    if (dataset.kind == DatasetKind::Images)
+        root.onlyKeys({"format", "version", "kind", "source", "name", "resolution", "base_radius", "spp", "bounces", "seed",
+                       "sampler", "directions", "max_disk_radius", "height_scale", "pairs"});
+    else
+        root.onlyKeys({"format", "version", "kind", "source", "name", "resolution", "base_radius", "spp", "bounces", "seed",
+                       "sampler", "directions", "max_disk_radius", "height_scale", "pairs", "levels", "buffers", "queries"});
+    dataset.folder = std::filesystem::absolute(folder);
+    dataset.name = root.has("name") ? root["name"].string() : folder.filename().string();
+    dataset.source = root.has("source") ? root["source"].string() : "";
+    const JsonField resolution = root["resolution"];
+    if (!resolution.value().is_number_integer() || !isPowerOfTwo(resolution.integer()) || resolution.integer() < 2)
+        resolution.fail("must be a power of two >= 2");
+    dataset.resolution = resolution.integer();
+    const JsonField radius = root["base_radius"];
+    if (!radius.value().is_number() || !(radius.number() > 0.0)) radius.fail("must be a positive number");
+    dataset.baseRadius = float(radius.number());
+    const JsonField pairs = root["pairs"];
+    if (pairs.size() == 0) pairs.fail("is empty: the dataset has no images");
+    for (size_t k = 0; k < pairs.size(); ++k) {
+        const JsonField p = pairs[k];
+        p.onlyKeys({"image", "wi", "wo", "split"});
+        DirectionPair pair;
+        pair.image = dataset.folder / p["image"].string();
+        pair.wi = direction(p["wi"]);
+        pair.wo = direction(p["wo"]);
+        const JsonField split = p["split"];
+        if (split.value() == "validation") pair.validation = true;
+        else if (split.value() != "train") split.fail("must be \"train\" or \"validation\"");
+        dataset.pairs.push_back(pair);
     }
-    if (!doc.is_object()) fail(file, "not a JSON object");
-    try {
-        if (field(doc, "format", file, "") != "neumip-dataset") fail(file, "\"format\" is not \"neumip-dataset\"");
-        const json& version = field(doc, "version", file, "");
-        if (version != 1 && version != 2) fail(file, "unsupported \"version\" (expected 1 or 2)");
-        Dataset dataset;
-        const std::string kind = version == 2 ? field(doc, "kind", file, "").get<std::string>() : "images";
-        if (kind == "queries") dataset.kind = DatasetKind::Queries;
-        else if (kind != "images") fail(file, "\"kind\" must be \"images\" or \"queries\"");
-        dataset.folder = std::filesystem::absolute(folder);
-        dataset.name = doc.value("name", folder.filename().string());
-        dataset.source = doc.value("source", "");
-        const json& resolution = field(doc, "resolution", file, "");
-        if (!resolution.is_number_integer() || !isPowerOfTwo(resolution.get<int>()) || resolution.get<int>() < 2)
-            fail(file, "\"resolution\" must be a power of two >= 2");
-        dataset.resolution = resolution.get<int>();
-        const json& radius = field(doc, "base_radius", file, "");
-        if (!radius.is_number() || !(radius.get<double>() > 0.0) || !std::isfinite(radius.get<double>()))
-            fail(file, "\"base_radius\" must be a positive number");
-        dataset.baseRadius = radius.get<float>();
-        const json& pairs = field(doc, "pairs", file, "");
-        if (!pairs.is_array()) fail(file, "\"pairs\" is not an array");
-        if (pairs.empty()) fail(file, "\"pairs\" is empty: the dataset has no images");
-        for (size_t k = 0; k < pairs.size(); ++k) {
-            const std::string where = fmt::format(" in pairs[{}]", k);
-            const json& p = pairs[k];
-            DirectionPair pair;
-            const json& image = field(p, "image", file, where);
-            if (!image.is_string()) fail(file, "\"image\"" + where + " is not a string");
-            pair.image = dataset.folder / image.get<std::string>();
-            pair.wi = direction(field(p, "wi", file, where), file, "\"wi\"" + where);
-            pair.wo = direction(field(p, "wo", file, where), file, "\"wo\"" + where);
-            const json& split = field(p, "split", file, where);
-            if (split == "validation")
-                pair.validation = true;
-            else if (split != "train")
-                fail(file, "\"split\"" + where + " must be \"train\" or \"validation\"");
-            dataset.pairs.push_back(pair);
-        }
-        const auto validationCount =
-            std::count_if(dataset.pairs.begin(), dataset.pairs.end(), [](const DirectionPair& p) { return p.validation; });
-        if (validationCount == 0) fail(file, "no pair has \"split\": \"validation\" (held-out pairs are required)");
-        if (dataset.kind == DatasetKind::Images) {
-            if (validationCount == ptrdiff_t(dataset.pairs.size())) fail(file, "no pair has \"split\": \"train\"");
-            return dataset;
-        }
-        if (validationCount != ptrdiff_t(dataset.pairs.size()))
-            fail(file, "a query dataset's \"pairs\" are held-out pairs: every \"split\" must be \"validation\"");
-        const json& buffers = field(doc, "buffers", file, "");
-        if (!buffers.is_number_integer() || buffers.get<int>() < 1) fail(file, "\"buffers\" must be a positive integer");
-        dataset.buffers = buffers.get<int>();
-        const json& levels = field(doc, "levels", file, "");
-        if (!levels.is_number_integer() || levels.get<int>() < 1 || (dataset.resolution >> (levels.get<int>() - 1)) < 1)
-            fail(file, fmt::format("\"levels\" must be 1 .. {} for resolution {}", int(std::log2(dataset.resolution)) + 1,
-                                   dataset.resolution));
-        const json& queries = field(doc, "queries", file, "");
-        if (!queries.is_array() || int(queries.size()) != levels.get<int>())
-            fail(file, "\"queries\" must list one file per level");
-        for (size_t s = 0; s < queries.size(); ++s) {
-            const std::string where = fmt::format(" in queries[{}]", s);
-            QueryFile q;
-            const json& name = field(queries[s], "file", file, where);
-            if (!name.is_string()) fail(file, "\"file\"" + where + " is not a string");
-            q.file = dataset.folder / name.get<std::string>();
-            const json& level = field(queries[s], "level", file, where);
-            if (level != int(s)) fail(file, fmt::format("\"level\"{} must be {}", where, s));
-            q.level = int(s);
-            const json& n = field(queries[s], "resolution", file, where);
-            if (n != (dataset.resolution >> s))
-                fail(file, fmt::format("\"resolution\"{} must be {} (resolution >> level)", where, dataset.resolution >> s));
-            q.resolution = dataset.resolution >> s;
-            dataset.queries.push_back(q);
-        }
+    const auto validationCount =
+        std::count_if(dataset.pairs.begin(), dataset.pairs.end(), [](const DirectionPair& p) { return p.validation; });
+    if (validationCount == 0) pairs.fail("no pair has \"split\": \"validation\" (held-out pairs are required)");
+    if (dataset.kind == DatasetKind::Images) {
+        if (validationCount == ptrdiff_t(dataset.pairs.size())) pairs.fail("no pair has \"split\": \"train\"");
         return dataset;
-    } catch (const json::exception& e) {
-        fail(file, fmt::format("unexpected value: {}", e.what()));
     }
+    if (validationCount != ptrdiff_t(dataset.pairs.size()))
+        pairs.fail("a query dataset's pairs are held-out pairs: every \"split\" must be \"validation\"");
+    const JsonField buffers = root["buffers"];
+    if (!buffers.value().is_number_integer() || buffers.integer() < 1) buffers.fail("must be a positive integer");
+    dataset.buffers = buffers.integer();
+    const JsonField levels = root["levels"];
+    if (!levels.value().is_number_integer() || levels.integer() < 1 || (dataset.resolution >> (levels.integer() - 1)) < 1)
+        levels.fail(fmt::format("must be 1 .. {} for resolution {}", int(std::log2(dataset.resolution)) + 1, dataset.resolution));
+    const JsonField queries = root["queries"];
+    if (int(queries.size()) != levels.integer()) queries.fail("must list one file per level");
+    for (size_t s = 0; s < queries.size(); ++s) {
+        const JsonField entry = queries[s];
+        entry.onlyKeys({"file", "level", "resolution"});
+        QueryFile q;
+        q.file = dataset.folder / entry["file"].string();
+        if (entry["level"].value() != int(s)) entry.child("level").fail(fmt::format("must be {}", s));
+        q.level = int(s);
+        if (entry["resolution"].value() != (dataset.resolution >> s))
+            entry.child("resolution").fail(fmt::format("must be {} (resolution >> level)", dataset.resolution >> s));
+        q.resolution = dataset.resolution >> s;
+        dataset.queries.push_back(q);
+    }
+    return dataset;
 }
 
 DatasetTargets buildTargets(const Dataset& dataset, int levels, int threads, const PeriodicBlur& blurIn) {

@@ -28,7 +28,8 @@ protected:
         } catch (const SourceError& e) {
             const std::string message = e.what();
             EXPECT_NE(message.find(file.string()), std::string::npos) << message;
-            EXPECT_NE(message.find("'" + field + "'"), std::string::npos) << message;
+            const size_t named = message.find(field + "\": ");  // field "a.b": what (the path ends with the key)
+            EXPECT_TRUE(named != std::string::npos && message.find("field \"") < named) << message;
             if (!detail.empty()) {
                 EXPECT_NE(message.find(detail), std::string::npos) << message;
             }

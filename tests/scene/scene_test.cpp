@@ -54,7 +54,7 @@ TEST(Scene, ToJsonRoundTrips) {
 TEST(Scene, ErrorsNameFileShotAndKey) {
     const struct { const char* text; const char* mention; } cases[] = {
         {R"({"material": "m", "widht": 3})", "\"widht\": unknown key"},
-        {R"({"shots": [{"material": "m"}, {"material": "m", "mode": "flaat"}]})", "shots[1]: \"mode\""},
+        {R"({"shots": [{"material": "m"}, {"material": "m", "mode": "flaat"}]})", "field \"shots[1].mode\""},
         {R"({"material": "m", "light": {"type": "spot"}})", "light.type"},
         {R"({"material": "m", "wi": [0.9, 0.9], "mode": "flat"})", "\"wi\""},
         {R"({"material": "m", "camera": {"fov_deg": 0}})", "camera.fov_deg"},

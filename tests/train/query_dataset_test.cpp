@@ -39,26 +39,8 @@ fs::path tinyQueryDataset(const std::string& name) {
     return test::writeSyntheticQueryDataset(scratch(name), o);
 }
 
-std::string trainError(const fs::path& dir) {
-    TrainOptions o;
-    o.dataset = dir;
-    o.out = dir.parent_path() / (dir.filename().string() + ".neumip");
-    o.model.levels = 3;
-    o.iterations = 1;
-    o.batch = 16;
-    o.quiet = true;
-    o.validationSamplesPerLevel = 4;
-    try {
-        train(o);
-    } catch (const std::exception& e) {
-        EXPECT_FALSE(fs::exists(o.out)) << "a refused dataset leaves no material behind";
-        return e.what();
-    }
-    return "";
-}
-
 void expectRefused(const fs::path& dir, const std::string& part, const fs::path& file) {
-    const std::string message = trainError(dir);
+    const std::string message = test::trainError(dir);
     EXPECT_NE(message.find(part), std::string::npos) << "message: " << message;
     EXPECT_NE(message.find(file.string()), std::string::npos) << "the message names the file: " << message;
     EXPECT_EQ(message.find('\n'), std::string::npos) << "one line: " << message;
@@ -134,8 +116,8 @@ TEST(QueryDataset, WrongSizeAndMissingFieldsAreRefused) {
         std::ofstream(dir / "dataset.json") << j.dump();
         expectRefused(dir, part, dir / "dataset.json");
     };
-    withJson([](auto& j) { j.erase("buffers"); }, "missing \"buffers\"");
-    withJson([](auto& j) { j["queries"][1]["resolution"] = 8; }, "\"resolution\" in queries[1]");
+    withJson([](auto& j) { j.erase("buffers"); }, "field \"buffers\": missing");
+    withJson([](auto& j) { j["queries"][1]["resolution"] = 8; }, "field \"queries[1].resolution\"");
     withJson([](auto& j) { j["queries"].erase(2); }, "one file per level");
     withJson([](auto& j) { j["kind"] = "rays"; }, "\"kind\"");
     std::ofstream(dir / "dataset.json") << good.dump();

@@ -5,10 +5,12 @@
 #include <random>
 
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "imaging/image.h"
 #include "imaging/query_file.h"
+#include "train/trainer.h"
 
 namespace neumip::test {
 namespace {
@@ -121,6 +123,29 @@ std::filesystem::path writeSyntheticQueryDataset(const std::filesystem::path& fo
     doc["queries"] = queries;
     std::ofstream(folder / "dataset.json") << doc.dump(2) << "\n";
     return folder;
+}
+
+}  // namespace neumip::test
+
+namespace neumip::test {
+
+std::string trainError(const std::filesystem::path& dir, const std::function<void(train::TrainOptions&)>& tweak) {
+    train::TrainOptions o;
+    o.dataset = dir;
+    o.out = dir.parent_path() / (dir.filename().string() + ".neumip");
+    o.model.levels = 3;
+    o.iterations = 1;
+    o.batch = 16;
+    o.quiet = true;
+    o.validationSamplesPerLevel = 4;
+    if (tweak) tweak(o);
+    try {
+        train::train(o);
+    } catch (const std::exception& e) {
+        EXPECT_FALSE(std::filesystem::exists(o.out)) << "a refused dataset leaves no material behind";
+        return e.what();
+    }
+    return "";
 }
 
 }  // namespace neumip::test

@@ -4,6 +4,8 @@
 // the offset have something to learn. Written in the format of docs/dataset-format.md.
 #include <cstdint>
 #include <filesystem>
+#include <functional>
+#include <string>
 
 #include <glm/glm.hpp>
 
@@ -39,5 +41,17 @@ struct SyntheticQueryOptions {
 // levels (σ0 itself is the point sample, as in writeSyntheticDataset), by Gaussian quadrature.
 std::filesystem::path writeSyntheticQueryDataset(const std::filesystem::path& folder,
                                                  const SyntheticQueryOptions& options = {});
+
+}  // namespace neumip::test
+
+namespace neumip::train {
+struct TrainOptions;
+}
+
+namespace neumip::test {
+
+// Runs what `neumip-train` runs on the dataset DIR (one iteration, 3 levels, output beside DIR)
+// and returns the error message, "" if none. A refused dataset must leave no material behind.
+std::string trainError(const std::filesystem::path& dir, const std::function<void(train::TrainOptions&)>& tweak = {});
 
 }  // namespace neumip::test
