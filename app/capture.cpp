@@ -1,6 +1,7 @@
 // neumip-capture SCENE.json: renders every shot of a scene script headless and writes PNG
-// (sRGB 8-bit, exposure applied) or EXR (linear float RGBA) files; prints ms/frame per shot.
-#include <algorithm>
+// (sRGB 8-bit, exposure applied) or EXR (linear float RGBA) files; prints per shot the first
+// frame's ms (shader source generation + compile + draw, Renderer::lastDraw(); a program already
+// in the cache compiles nothing) and the median ms/frame of the timed frames after it.
 #include <cstdio>
 #include <map>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "imaging/tonemap.h"
 #include "material/material.h"
 #include "render/renderer.h"
+#include "render/timing.h"
 #include "scene/scene.h"
 
 using namespace neumip;
@@ -28,12 +30,6 @@ void writeShot(const Shot& shot, const Image& rgba) {
     for (size_t p = 0; p < size_t(rgb.width) * rgb.height; ++p)
         for (int c = 0; c < 3; ++c) rgb.pixels[p * 3 + c] = display.pixels[p * 4 + c];
     writeImage(shot.output, rgb);
-}
-
-double median(std::vector<double> v) {
-    if (v.empty()) return 0.0;
-    std::sort(v.begin(), v.end());
-    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
 
 }  // namespace
@@ -78,7 +74,8 @@ int main(int argc, char** argv) {
                 if (it == materials.end()) it = materials.emplace(key, loadMaterial(shot.material)).first;
                 if (renderer.material() != &it->second) renderer.setMaterial(it->second, latents);
 
-                const double first = renderer.draw(shot, options);  // includes shader generation and JIT
+                renderer.draw(shot, options);
+                const double first = renderer.lastDraw().totalMs();  // source generation + compile + draw (JIT)
                 std::vector<double> times;
                 const int n = frames > 0 ? frames : shot.frames;
                 for (int k = 0; k < n; ++k) times.push_back(renderer.draw(shot, options));

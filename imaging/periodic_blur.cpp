@@ -3,11 +3,8 @@
 #include <cmath>
 
 namespace neumip {
-namespace {
 
-// Folds a Gaussian kernel onto the n pixels of one period: weight[k] is the total weight of all
-// pixels congruent to offset k modulo n.
-std::vector<double> wrappedKernel(double sigma, int n) {
+std::vector<double> periodicGaussianKernel(double sigma, int n) {
     std::vector<double> weight(n, 0.0);
     const int radius = int(std::ceil(4.0 * sigma));
     double total = 0.0;
@@ -19,6 +16,8 @@ std::vector<double> wrappedKernel(double sigma, int n) {
     for (double& w : weight) w /= total;
     return weight;
 }
+
+namespace {
 
 struct Tap {
     int offset;
@@ -34,32 +33,29 @@ std::vector<Tap> taps(const std::vector<double>& kernel) {
     return out;
 }
 
+// One pass along x (alongX) or y: out(x, y) = sum of the taps' weights times in at the offsets.
+void blurPass(const Image& in, Image& out, const std::vector<Tap>& kernel, bool alongX) {
+    const int w = in.width, h = in.height, c = in.channels;
+    std::vector<double> acc(c);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            std::fill(acc.begin(), acc.end(), 0.0);
+            for (const Tap& t : kernel) {
+                const int sx = alongX ? (x + t.offset) % w : x, sy = alongX ? y : (y + t.offset) % h;
+                for (int ch = 0; ch < c; ++ch) acc[ch] += t.weight * in.at(sx, sy, ch);
+            }
+            for (int ch = 0; ch < c; ++ch) out.at(x, y, ch) = float(acc[ch]);
+        }
+}
+
 }  // namespace
 
 Image periodicGaussianBlur(const Image& image, double sigma) {
     if (sigma <= 0.0) return image;
     const int w = image.width, h = image.height, c = image.channels;
-    const std::vector<Tap> kx = taps(wrappedKernel(sigma, w)), ky = taps(wrappedKernel(sigma, h));
     Image rows(w, h, c), out(w, h, c);
-    std::vector<double> acc(c);
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            std::fill(acc.begin(), acc.end(), 0.0);
-            for (const Tap& t : kx) {
-                const int sx = (x + t.offset) % w;
-                for (int ch = 0; ch < c; ++ch) acc[ch] += t.weight * image.at(sx, y, ch);
-            }
-            for (int ch = 0; ch < c; ++ch) rows.at(x, y, ch) = float(acc[ch]);
-        }
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            std::fill(acc.begin(), acc.end(), 0.0);
-            for (const Tap& t : ky) {
-                const int sy = (y + t.offset) % h;
-                for (int ch = 0; ch < c; ++ch) acc[ch] += t.weight * rows.at(x, sy, ch);
-            }
-            for (int ch = 0; ch < c; ++ch) out.at(x, y, ch) = float(acc[ch]);
-        }
+    blurPass(image, rows, taps(periodicGaussianKernel(sigma, w)), true);
+    blurPass(rows, out, taps(periodicGaussianKernel(sigma, h)), false);
     return out;
 }
 

@@ -3,15 +3,12 @@
 // index), so results do not depend on the number of threads or the order of work.
 #include <cstdint>
 
+#include "imaging/splitmix64.h"
+
 namespace neumip::reference {
 
-// SplitMix64 finaliser: a good 64-bit mix of one word.
-inline uint64_t mix64(uint64_t x) {
-    x += 0x9e3779b97f4a7c15ull;
-    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-    x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-    return x ^ (x >> 31);
-}
+// The SplitMix64 finaliser of imaging/splitmix64.h (the trainer seeds its streams with the same).
+inline uint64_t mix64(uint64_t x) { return splitmix64(x); }
 
 inline uint64_t hashKey(uint64_t a, uint64_t b, uint64_t c = 0, uint64_t d = 0) {
     return mix64(mix64(mix64(mix64(a) ^ b) ^ c) ^ d);

@@ -5,17 +5,11 @@
 
 #include <torch/torch.h>
 
+#include "imaging/splitmix64.h"
 #include "train/dataset.h"
 #include "train/model.h"
 
 namespace neumip::train {
-
-inline uint64_t splitmix64(uint64_t x) {
-    x += 0x9e3779b97f4a7c15ull;
-    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-    x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-    return x ^ (x >> 31);
-}
 
 // Queries and targets in preallocated tensors, refilled in place (fresh allocations are slow here).
 struct Batch {

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <torch/torch.h>
 
+#include "render/timing.h"
 #include "train/batch.h"
 #include "train/threads.h"
 
@@ -61,10 +62,6 @@ void runBenchmark(const TrainOptions& options, int steps, bool keepMemory) {
                 opt.push_back(dt - tBwd);
             }
         }
-        auto median = [](std::vector<double> v) {
-            std::sort(v.begin(), v.end());
-            return v[v.size() / 2];
-        };
         const double m = median(ms);
         std::printf("%-28s batch %d, %d threads: median %.1f ms/step (min %.1f) = %.0f k samples/s; parts: draw %.1f, "
                     "forward %.1f, backward %.1f, adam %.1f ms\n",

@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "imaging/periodic_blur.h"
+
 namespace neumip::train {
 namespace {
 
@@ -75,21 +77,13 @@ void importTexture(torch::Tensor& t, const Texture& in, const char* what) {
     t.copy_(torch::from_blob(const_cast<float*>(in.texels.data()), {t.size(0), t.size(1)}));
 }
 
-// Circulant matrix of the periodic Gaussian on n texels, folded onto one period like
-// imaging/periodic_blur (kernel truncated at 4σ).
+// Circulant matrix of the periodic Gaussian on n texels (imaging/periodic_blur.h's kernel).
 torch::Tensor circulantGaussian(int n, double sigma) {
-    std::vector<double> w(n, 0.0);
-    const int radius = int(std::ceil(4.0 * sigma));
-    double total = 0.0;
-    for (int d = -radius; d <= radius; ++d) {
-        const double g = std::exp(-0.5 * d * d / (sigma * sigma));
-        w[((d % n) + n) % n] += g;
-        total += g;
-    }
+    const std::vector<double> w = periodicGaussianKernel(sigma, n);
     auto k = torch::empty({n, n});
     auto a = k.accessor<float, 2>();
     for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j) a[i][j] = float(w[((j - i) % n + n) % n] / total);
+        for (int j = 0; j < n; ++j) a[i][j] = float(w[((j - i) % n + n) % n]);
     return k;
 }
 
