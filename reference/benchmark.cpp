@@ -10,6 +10,21 @@
 #include "reference/progress.h"
 
 namespace neumip::reference {
+namespace {
+
+// The footprint images of a benchmark: its resolution, samples, bounces, threads and sampler.
+FootprintSettings benchmarkSettings(const BenchmarkOptions& o, uint64_t key) {
+    FootprintSettings s;
+    s.resolution = o.resolution;
+    s.spp = o.spp;
+    s.bounces = o.bounces;
+    s.threads = o.threads;
+    s.sampler = o.sampler;
+    s.key = key;
+    return s;
+}
+
+}  // namespace
 
 void runBenchmark(const BenchmarkOptions& o) {
     const auto loadStart = std::chrono::steady_clock::now();
@@ -21,13 +36,7 @@ void runBenchmark(const BenchmarkOptions& o) {
     uint64_t rays = 0;
     const auto start = std::chrono::steady_clock::now();
     for (int k = 0; k < o.images; ++k) {
-        FootprintSettings s;
-        s.resolution = o.resolution;
-        s.spp = o.spp;
-        s.bounces = o.bounces;
-        s.threads = o.threads;
-        s.sampler = o.sampler;
-        s.key = hashKey(o.seed, 3, uint64_t(k));
+        const FootprintSettings s = benchmarkSettings(o, hashKey(o.seed, 3, uint64_t(k)));
         renderFootprintImage(scene, source, pairs[k].wi, pairs[k].wo, s, [&](uint64_t r) {
             static std::mutex m;
             std::lock_guard lock(m);
@@ -44,13 +53,7 @@ void runBenchmark(const BenchmarkOptions& o) {
                 formatDuration(setup + perImage * o.datasetPairs).c_str(), setup + perImage * o.datasetPairs);
     // Monte Carlo noise of one image: two renders of the first pair with independent samples
     // differ by sqrt(2) times the per-pixel noise.
-    FootprintSettings s;
-    s.resolution = o.resolution;
-    s.spp = o.spp;
-    s.bounces = o.bounces;
-    s.threads = o.threads;
-    s.sampler = o.sampler;
-    s.key = hashKey(o.seed, 3, 0);
+    FootprintSettings s = benchmarkSettings(o, hashKey(o.seed, 3, 0));
     const Image a = renderFootprintImage(scene, source, pairs[0].wi, pairs[0].wo, s);
     s.key = hashKey(o.seed, 4, 0);
     const Image b = renderFootprintImage(scene, source, pairs[0].wi, pairs[0].wo, s);

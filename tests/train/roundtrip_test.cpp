@@ -18,6 +18,13 @@ std::filesystem::path scratch(const char* name) {
     return dir;
 }
 
+// Writes `m` into a fresh folder (half or float latents) and loads it back.
+Material saveAndLoad(const Material& m, const char* name, bool half) {
+    const auto folder = scratch(name) / "m.neumip";
+    saveMaterial(m, folder, half);
+    return loadMaterial(folder);
+}
+
 ModelOptions smallModel() {
     ModelOptions o;
     o.resolution = 16;
@@ -64,9 +71,7 @@ void expectSameMlp(const Mlp& a, const Mlp& b) {
 TEST(TrainerExport, FloatFileRoundTripIsExact) {
     NeuMipModel model = randomModel();
     const Material exported = model.toMaterial("roundtrip", 0.5f);
-    const auto dir = scratch("float");
-    saveMaterial(exported, dir / "m.neumip", false);
-    const Material loaded = loadMaterial(dir / "m.neumip");
+    const Material loaded = saveAndLoad(exported, "float", false);
     EXPECT_EQ(loaded.name, "roundtrip");
     EXPECT_EQ(loaded.baseRadius, 0.5f);
     ASSERT_EQ(loaded.pyramid.levelCount(), 5);
@@ -81,10 +86,8 @@ TEST(TrainerExport, FloatFileRoundTripIsExact) {
 
 TEST(TrainerExport, LoadedMaterialComputesWhatTheModelComputed) {
     NeuMipModel model = randomModel();
-    const auto dir = scratch("forward");
-    saveMaterial(model.toMaterial("forward", 0.5f), dir / "m.neumip", false);
     NeuMipModel loaded(smallModel(), 99);  // other seed: every number must come from the file
-    loaded.loadFrom(loadMaterial(dir / "m.neumip"));
+    loaded.loadFrom(saveAndLoad(model.toMaterial("forward", 0.5f), "forward", false));
     const QueryBatch q = randomQueries(3000, 5);
     torch::NoGradGuard guard;
     auto a = model.forward(q), b = loaded.forward(q);
@@ -98,9 +101,7 @@ TEST(TrainerExport, LoadedMaterialComputesWhatTheModelComputed) {
 TEST(TrainerExport, HalfFileKeepsHalfPrecision) {
     NeuMipModel model = randomModel();
     const Material exported = model.toMaterial("half", 0.5f);
-    const auto dir = scratch("half");
-    saveMaterial(exported, dir / "m.neumip", true);
-    const Material loaded = loadMaterial(dir / "m.neumip");
+    const Material loaded = saveAndLoad(exported, "half", true);
     for (int s = 0; s < 5; ++s) {
         const auto& a = loaded.pyramid.levels[s].texels;
         const auto& b = exported.pyramid.levels[s].texels;
