@@ -10,7 +10,8 @@ GpuLatents uploadLatents(const gl::Api& gl, const LatentPyramid& p, LatentPrecis
         t.allocate(precision == LatentPrecision::Half ? GL_RGBA16F : GL_RGBA32F, p.resolution, p.resolution, p.levelCount());
         for (int s = 0; s < p.levelCount(); ++s) {
             const Texture& level = p.levels[s];
-            // Channels 4k .. 4k+3 of this level; missing channels (c not a multiple of 4) are 0.
+            // Channels 4k .. 4k+3 of this level (4 = layout::kChannelsPerTexture, one RGBA texel);
+            // missing channels (c not a multiple of 4) are 0.
             std::vector<float> rgba(size_t(level.size) * level.size * 4, 0.0f);
             for (size_t texel = 0; texel < size_t(level.size) * level.size; ++texel)
                 for (int c = 0; c < 4 && 4 * k + c < p.channels; ++c)

@@ -27,7 +27,9 @@ RECIPE=${RECIPE:---loss log --cosine-factored}
 
 declare -A DATASET=([cliff]=cliff_q [specular]=specular_q [wool]=wool_q [wool_twisted]=wool_twisted_q
                     [wool_twisted_nooffset]=wool_twisted_q)
-declare -A EXTRA=([cliff]="$RECIPE" [specular]="$RECIPE" [wool]="$RECIPE" [wool_twisted]="$RECIPE"
+# specular keeps MSE + 0.1 L1: with the log loss its coarse levels overshot the rare bright
+# highlights by orders of magnitude (docs/training.md, "Shipped materials").
+declare -A EXTRA=([cliff]="$RECIPE" [specular]="${RECIPE/--loss log/--loss mse+l1}" [wool]="$RECIPE" [wool_twisted]="$RECIPE"
                   [wool_twisted_nooffset]="$RECIPE --no-offset")
 # Training-time budget in minutes (MINUTES overrides all).
 declare -A MINUTES=([cliff]=20 [specular]=20 [wool]=20 [wool_twisted]=20 [wool_twisted_nooffset]=20)

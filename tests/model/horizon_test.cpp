@@ -41,11 +41,15 @@ float largestAt(const Material& m, float z) {
 void expectVanishesAtTheHorizon(const Material& m, const std::string& name) {
     const float atTenDegrees = largestAt(m, 0.17f);
     ASSERT_GT(atTenDegrees, 1e-3f) << name << ": should be lit 10 degrees above the horizon";
-    // M / cos θi is what the decoder gives; it changes little between 0.6 and 0.006 degrees, so
-    // M falls with cos θi: at z = 1e-4, at most 0.1 % of a white surface lit head-on.
-    const float nearHorizon = largestAt(m, 1e-4f);
-    EXPECT_LT(nearHorizon, 1e-3f) << name << ": M just above the horizon";
-    EXPECT_LT(nearHorizon, 0.05f * largestAt(m, 1e-2f) + 1e-6f) << name << ": M must fall with cos(theta_i)";
+    // Continuity: M = cos θi · f with f (what the decoder gives) bounded, so M falls in
+    // proportion to cos θi. Near the horizon M / cos θi must stay within twice what it is at
+    // 0.6 and 10 degrees (an HDR material's f may be large: specular's highlights reach ~30,
+    // so the bound is relative, not absolute), and an unfactored decoder fails by orders of
+    // magnitude (UnfactoredDecoderDoesNotVanish: M(1e-4) > 1e-2, i.e. f > 100).
+    const float nearHorizon = largestAt(m, 1e-4f), atHalfDegree = largestAt(m, 1e-2f);
+    const float slope = std::max(atHalfDegree / 1e-2f, atTenDegrees / 0.17f);
+    EXPECT_LE(nearHorizon / 1e-4f, 2.0f * slope) << name << ": M / cos(theta_i) near the horizon";
+    EXPECT_LT(nearHorizon, 0.05f * atHalfDegree + 1e-6f) << name << ": M must fall with cos(theta_i)";
     EXPECT_EQ(largestAt(m, 0.0f), 0.0f) << name << ": a light on the horizon gives nothing";
 }
 
@@ -56,9 +60,11 @@ TEST(Horizon, FactoredCosineVanishesContinuously) {
 }
 
 TEST(Horizon, UnfactoredDecoderDoesNotVanish) {
-    // The reason for the factor: the same weights without it stay bright just above the horizon.
+    // The reason for the factor: the same weights without it stay bright just above the horizon,
+    // and the checks above see it.
     const Material m = makeTestMaterial({.resolution = 16, .levels = 3});
     EXPECT_GT(largestAt(m, 1e-4f), 1e-2f);
+    EXPECT_GT(largestAt(m, 1e-4f) / 1e-4f, 2.0f * largestAt(m, 0.17f) / 0.17f);
 }
 
 TEST(Horizon, EveryShippedMaterialVanishesContinuously) {
