@@ -180,13 +180,15 @@ public:
         }
 
     }
+    // The direction disk of the datasets shipped before the authors' disk was adopted.
+    static constexpr double kPreviousDiskRadius = 0.95;
     void trainingDirections() {
         // Inside and outside the directions the materials were trained on: the decoder extrapolates
         // outside, the classic baseline does not care.
         {
-            // The first material's dataset stands for the shipped ones; 0.95 is neumip-reference's default.
+            // The first material's dataset stands for the shipped ones; 0.995 is neumip-reference's default.
             const std::optional<double> firstRadius = trainingDiskRadius(materials.front()->material);
-            const double radius = firstRadius.value_or(0.95);
+            const double radius = firstRadius.value_or(0.995);
             const std::string radiusFrom = firstRadius ? materials.front()->material.training["dataset"].get<std::string>()
                                                        : "the default of `neumip-reference dataset`";
             std::string otherRanges;
@@ -198,26 +200,44 @@ public:
                 d = glm::normalize(d);
                 return std::sqrt(std::max(0.0f, 1.0f - d.y * d.y));
             };
-            std::vector<bool> inside;
-            std::string outsideNames;
-            for (const Shot& v : views) {
-                const bool in = diskRadius(v.light.direction) <= radius + 1e-6 && diskRadius(v.camera.position - v.camera.target) <= radius + 1e-6;
-                inside.push_back(in);
-                if (!in) outsideNames += (outsideNames.empty() ? "" : ", ") + v.name;
-            }
-            md << "## Inside and outside the training directions\n\n"
-               << fmt::format("Mean linear PSNR (dB) over the views whose ωi and ωo both lie inside the shipped datasets' direction disk "
-                              "(|xy| ≤ {:g}, i.e. at least {:.0f}° above the horizon; from {}) and over the others ({}), where a decoder "
-                              "trained on that disk extrapolates.{}\n\n",
-                              radius, std::asin(std::sqrt(1.0 - radius * radius)) * 180.0 / M_PI, radiusFrom, outsideNames, otherRanges)
-               << "| material | variant | inside: linear | inside: sRGB | outside: linear | outside: sRGB |\n|---|---|---:|---:|---:|---:|\n";
-            for (const Variant& v : variants) {
-                if (variantInfo(v.kind).sameImagesAsNeuMip) continue;
-                std::vector<ErrorMeasures> in, out;
-                for (size_t k = 0; k < views.size(); ++k) (inside[k] ? in : out).push_back(v.views[k]);
-                const ErrorMeasures a = mean(in), b = mean(out);
-                md << fmt::format("| {} | {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} |\n", v.material->name, v.name(), a.psnrLinear, a.psnrSrgb,
-                                  b.psnrLinear, b.psnrSrgb);
+            // The trained disk, and the previous shipped datasets' (|xy| <= 0.95) when it differs: the
+            // views between the two are the grazing lights and views the wider disk brought in.
+            std::vector<double> radii{radius};
+            if (std::abs(radius - kPreviousDiskRadius) > 1e-9) radii.push_back(kPreviousDiskRadius);
+            for (const double r : radii) {
+                std::vector<bool> inside;
+                std::string outsideNames;
+                for (const Shot& v : views) {
+                    const bool in = diskRadius(v.light.direction) <= r + 1e-6 && diskRadius(v.camera.position - v.camera.target) <= r + 1e-6;
+                    inside.push_back(in);
+                    if (!in) outsideNames += (outsideNames.empty() ? "" : ", ") + v.name;
+                }
+                if (r == radius) {
+                    md << "## Inside and outside the training directions\n\n"
+                       << fmt::format("Mean linear PSNR (dB) over the views whose ωi and ωo both lie inside the shipped datasets' direction "
+                                      "disk (|xy| ≤ {:g}, i.e. at least {:.0f}° above the horizon; from {}) and over the others ({}), where a "
+                                      "decoder trained on that disk extrapolates.{}\n\n",
+                                      r, std::asin(std::sqrt(1.0 - r * r)) * 180.0 / M_PI, radiusFrom,
+                                      outsideNames.empty() ? "none" : outsideNames, otherRanges);
+                } else {
+                    md << fmt::format("The same split at the previous shipped datasets' disk (|xy| ≤ {:g}, {:.0f}° above the horizon): "
+                                      "the views outside it ({}) are the grazing lights and views that the wider disk now covers.\n\n",
+                                      r, std::asin(std::sqrt(1.0 - r * r)) * 180.0 / M_PI, outsideNames);
+                }
+                md << "| material | variant | inside: linear | inside: sRGB | outside: linear | outside: sRGB |\n|---|---|---:|---:|---:|---:|\n";
+                for (const Variant& v : variants) {
+                    if (variantInfo(v.kind).sameImagesAsNeuMip) continue;
+                    std::vector<ErrorMeasures> in, out;
+                    for (size_t k = 0; k < views.size(); ++k) (inside[k] ? in : out).push_back(v.views[k]);
+                    // "–" where no view falls on that side (the mean of nothing is not 0 dB).
+                    auto cells = [](const std::vector<ErrorMeasures>& e) {
+                        if (e.empty()) return std::string("– | –");
+                        const ErrorMeasures m = mean(e);
+                        return fmt::format("{:.2f} | {:.2f}", m.psnrLinear, m.psnrSrgb);
+                    };
+                    md << fmt::format("| {} | {} | {} | {} |\n", v.material->name, v.name(), cells(in), cells(out));
+                }
+                md << "\n";
             }
             md << "\n";
         }
@@ -239,7 +259,7 @@ public:
                 const ErrorMeasures e = mean(v.views);
                 auto level = [&](size_t l) { return l < v.levels.size() ? fmt::format("{:.2f}", v.levels[l].psnrLinear) : std::string("–"); };
                 md << fmt::format("| {} | {} | {} | {} | {} | {} | {:.1f} | {:.1f} | {:.2f} | {:.2f} | {:.4f} | {} / {} / {} |\n", mat.name,
-                                  mat.pyramid.channels, (mat.pyramid.channels + 3) / 4,
+                                  mat.pyramid.channels, layout::rgbaTextures(mat.pyramid.channels),
                                   mat.decoder.layers.size() > 1 ? mat.decoder.layers.front().outputs : 0, mat.decoder.multiplyAdds(),
                                   mat.offset ? mat.offset->network.multiplyAdds() : 0, median(v.timing.wall), median(v.timing.cpu), e.psnrLinear,
                                   e.psnrSrgb, e.ssim, level(0), level(3), level(7));
