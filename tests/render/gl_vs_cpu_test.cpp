@@ -33,6 +33,39 @@ glm::vec3 pixelRgb(const Image& image, int x, int row) {
     return {image.at(x, row, 0), image.at(x, row, 1), image.at(x, row, 2)};
 }
 
+// A flat shot of `m` (texture space, one pixel per level-0 texel) against the C++ evaluation at
+// every third texel centre: the largest difference of any channel, and the brightest expected
+// channel (a comparison of two black images proves nothing).
+struct FlatComparison {
+    float worst = 0.0f, brightest = 0.0f;
+};
+FlatComparison compareFlatShot(Renderer& renderer, const Material& m, glm::vec2 wiXy, glm::vec2 woXy, float level,
+                               bool offset = true) {
+    Shot shot;
+    shot.mode = ShotMode::Flat;
+    shot.wi = wiXy;
+    shot.wo = woXy;
+    shot.level = level;
+    shot.offset = offset;
+    renderer.draw(shot);
+    const Image image = renderer.readback();
+    EXPECT_EQ(image.width, m.pyramid.resolution);
+    const glm::vec3 wi(wiXy, std::sqrt(1.0f - glm::dot(wiXy, wiXy))), wo(woXy, std::sqrt(1.0f - glm::dot(woXy, woXy)));
+    FlatComparison c;
+    for (int row = 0; row < image.height; row += 3)
+        for (int x = 0; x < image.width; x += 3) {
+            // Top-first row `row` is texel row height-1-row: v = 1 - (row + 0.5)/R.
+            const glm::vec2 uv((x + 0.5f) / image.width, 1.0f - (row + 0.5f) / image.height);
+            const glm::vec3 expected = evaluateAtLevel(m, uv, level, wi, wo, {.offset = offset});
+            const glm::vec3 got = pixelRgb(image, x, row);
+            for (int k = 0; k < 3; ++k) {
+                c.worst = std::max(c.worst, std::abs(got[k] - expected[k]));
+                c.brightest = std::max(c.brightest, expected[k]);
+            }
+        }
+    return c;
+}
+
 TEST(GlVsCpu, FlatShotsMatchAtEveryLevelAndDirection) {
     const Material m = loadedTestMaterial();
     Renderer renderer(osmesaContext());
@@ -43,26 +76,8 @@ TEST(GlVsCpu, FlatShotsMatchAtEveryLevelAndDirection) {
         {{0.2f, -0.5f}, {-0.5f, 0.5f}, 1.5f, false}, {{0.5f, 0.5f}, {0.1f, 0.1f}, 5.0f, true},
     };
     for (const auto& c : cases) {
-        Shot shot;
-        shot.mode = ShotMode::Flat;
-        shot.wi = c.wi;
-        shot.wo = c.wo;
-        shot.level = c.level;
-        shot.offset = c.offset;
-        renderer.draw(shot);
-        const Image image = renderer.readback();
-        ASSERT_EQ(image.width, m.pyramid.resolution);
-        const glm::vec3 wi(c.wi, std::sqrt(1.0f - glm::dot(c.wi, c.wi))), wo(c.wo, std::sqrt(1.0f - glm::dot(c.wo, c.wo)));
-        float worst = 0.0f;
-        for (int row = 0; row < image.height; row += 3)
-            for (int x = 0; x < image.width; x += 3) {
-                // Top-first row `row` is texel row height-1-row: v = 1 - (row + 0.5)/R.
-                const glm::vec2 uv((x + 0.5f) / image.width, 1.0f - (row + 0.5f) / image.height);
-                const glm::vec3 expected = evaluateAtLevel(m, uv, c.level, wi, wo, {.offset = c.offset});
-                const glm::vec3 got = pixelRgb(image, x, row);
-                for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(got[k] - expected[k]));
-            }
-        EXPECT_LT(worst, kFlatTolerance) << "level " << c.level << " wi " << c.wi.x << "," << c.wi.y;
+        const FlatComparison r = compareFlatShot(renderer, m, c.wi, c.wo, c.level, c.offset);
+        EXPECT_LT(r.worst, kFlatTolerance) << "level " << c.level << " wi " << c.wi.x << "," << c.wi.y;
     }
 }
 
@@ -81,24 +96,9 @@ TEST(GlVsCpu, DeclaredDecoderInputsAndFactoredCosineMatch) {
     };
     float brightest = 0.0f;
     for (const auto& c : cases) {
-        Shot shot;
-        shot.mode = ShotMode::Flat;
-        shot.wi = c.wi;
-        shot.wo = c.wo;
-        shot.level = c.level;
-        renderer.draw(shot);
-        const Image image = renderer.readback();
-        const glm::vec3 wi(c.wi, std::sqrt(1.0f - glm::dot(c.wi, c.wi))), wo(c.wo, std::sqrt(1.0f - glm::dot(c.wo, c.wo)));
-        float worst = 0.0f;
-        for (int row = 0; row < image.height; row += 3)
-            for (int x = 0; x < image.width; x += 3) {
-                const glm::vec2 uv((x + 0.5f) / image.width, 1.0f - (row + 0.5f) / image.height);
-                const glm::vec3 expected = evaluateAtLevel(m, uv, c.level, wi, wo);
-                const glm::vec3 got = pixelRgb(image, x, row);
-                for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(got[k] - expected[k]));
-                brightest = std::max({brightest, expected.x, expected.y, expected.z});
-            }
-        EXPECT_LT(worst, kFlatTolerance) << "level " << c.level << " wi " << c.wi.x << "," << c.wi.y;
+        const FlatComparison r = compareFlatShot(renderer, m, c.wi, c.wo, c.level);
+        EXPECT_LT(r.worst, kFlatTolerance) << "level " << c.level << " wi " << c.wi.x << "," << c.wi.y;
+        brightest = std::max(brightest, r.brightest);
     }
     EXPECT_GT(brightest, 0.05f) << "the comparison needs lit pixels";
 }
