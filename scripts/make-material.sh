@@ -74,7 +74,8 @@ else
 fi
 DATASET="$ROOT/datasets/$NAME"
 MATERIAL="$ROOT/materials/$NAME.neumip"
-WORK="out/make-material/$NAME$([ "$QUICK" = 1 ] && echo -quick)"   # log and checkpoint
+WORK="out/make-material/$NAME"   # log and checkpoint
+[ "$QUICK" = 0 ] || WORK+=-quick
 mkdir -p "$ROOT/datasets" "$ROOT/materials" "$WORK"
 
 step=""
