@@ -8,5 +8,5 @@ add_executable(neumip-view view.cpp)
 target_link_libraries(neumip-view PRIVATE neumip_viewer CLI11::CLI11)
 target_compile_definitions(neumip-view PRIVATE NEUMIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-add_executable(neumip-bench bench.cpp)
+add_executable(neumip-bench bench.cpp bare_network.cpp)
 target_link_libraries(neumip-bench PRIVATE neumip_render CLI11::CLI11)

@@ -3,7 +3,9 @@
 // warm-up, and the first frame of each program with its parts: shader source generation, GL
 // compile and link, and the first draw (which holds llvmpipe's JIT of the shader variant).
 #include <algorithm>
+#include <chrono>
 #include <functional>
+#include <memory>
 #include <cstdlib>
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +14,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "app/bare_network.h"
 #include "gl/context.h"
 #include "material/material.h"
 #include "material/test_material.h"
@@ -26,8 +29,9 @@ struct Variant {
     std::string name;
     Shot shot;
     ShaderOptions options;
-    Renderer::DrawTimes first;  // its first frame; first.compiled: it compiled the program
-    FrameSeries times;
+    BareNetworkPass* bare = nullptr;  // set: this pass (app/bare_network.h) at the shot's size instead of the renderer
+    Renderer::DrawTimes first{};  // its first frame; first.compiled: it compiled the program
+    FrameSeries times{};
 };
 
 Shot planeShot(int size) {
@@ -71,7 +75,8 @@ int main(int argc, char** argv) {
     app.add_option("--sizes", sizes, "image sizes");
     app.add_option("--latents", precision, "latent precision")->check(CLI::IsMember({"half", "float"}));
     app.add_flag("--general", compareGeneral, "also time the general (unspecialised) shader of each variant");
-    bool warmCache = false;
+    bool warmCache = false, probes = false;
+    app.add_flag("--probes", probes, "also time the bare pass with its offset under a branch no pixel takes, and with every pixel discarded");
     app.add_flag("--warm-cache", warmCache, "let Mesa's on-disk shader cache serve the first frame (default: cold JIT)");
     CLI11_PARSE(app, argc, argv);
     // The first-frame column is meant to show the llvmpipe JIT; Mesa's on-disk cache would hide it.
@@ -88,8 +93,9 @@ int main(int argc, char** argv) {
                     material.pyramid.resolution, material.pyramid.levelCount(), material.pyramid.channels,
                     material.offset ? "yes" : "no", material.decoder.multiplyAdds(),
                     material.offset ? material.offset->network.multiplyAdds() : 0);
+        const LatentPrecision latents = precision == "float" ? LatentPrecision::Float : LatentPrecision::Half;
         Renderer renderer(*context);
-        renderer.setMaterial(material, precision == "float" ? LatentPrecision::Float : LatentPrecision::Half);
+        renderer.setMaterial(material, latents);
 
         std::vector<Variant> variants;
         for (int size : sizes)
@@ -104,8 +110,41 @@ int main(int argc, char** argv) {
                     variants.push_back({fmt::format("{} {}² no offset", mesh, size), noOffset, {.foldSceneConstants = true}});
                 variants.push_back({fmt::format("{} {}² trivial shader", mesh, size), floor, {}});
             }
+        // The floor of the networks alone, every pixel covered (compare with "plane full"), and the
+        // probes of whether llvmpipe skips code no pixel runs.
+        struct BareKind {
+            const char* name;
+            BareProbe probe;
+        };
+        std::vector<BareKind> bareKinds{{"bare networks", BareProbe::None}};
+        if (probes && material.offset) bareKinds.push_back({"bare, offset under an untaken branch", BareProbe::OffsetUnderUntakenBranch});
+        if (probes) bareKinds.push_back({"bare, every pixel discarded first", BareProbe::AllDiscarded});
+        std::vector<std::unique_ptr<BareNetworkPass>> bares;
+        std::vector<double> bareCompileMs;
+        for (const BareKind& kind : bareKinds) {
+            const auto start = std::chrono::steady_clock::now();
+            bares.push_back(std::make_unique<BareNetworkPass>(context->api(), material, latents, kind.probe));
+            bareCompileMs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+        }
+        for (int size : sizes)
+            for (size_t k = 0; k < bares.size(); ++k) {
+                Variant v{fmt::format("{} {}²", bareKinds[k].name, size), Shot{}, {}};
+                v.shot.width = v.shot.height = size;
+                v.bare = bares[k].get();
+                if (size == sizes.front()) {
+                    v.first.compiled = true;
+                    v.first.compileMs = bareCompileMs[k];
+                }
+                variants.push_back(v);
+            }
         std::vector<std::function<double()>> draws;
         for (Variant& v : variants) {
+            if (v.bare) {
+                v.first.drawMs = v.bare->draw(v.shot.width);
+                for (int k = 0; k < warmup; ++k) v.bare->draw(v.shot.width);
+                draws.push_back([&v] { return v.bare->draw(v.shot.width); });
+                continue;
+            }
             renderer.draw(v.shot, v.options);
             v.first = renderer.lastDraw();  // a miss: generation + compile and link + draw with the JIT
             for (int k = 0; k < warmup; ++k) renderer.draw(v.shot, v.options);
@@ -114,12 +153,12 @@ int main(int argc, char** argv) {
         const std::vector<FrameSeries> series = timeInterleaved(draws, frames);
         for (size_t k = 0; k < variants.size(); ++k) variants[k].times = series[k];
 
-        std::printf("\n%-36s %12s %9s %9s %9s %10s %10s %12s\n", "variant", "first frame", "source", "compile", "draw",
+        std::printf("\n%-44s %12s %9s %9s %9s %10s %10s %12s\n", "variant", "first frame", "source", "compile", "draw",
                     "median ms", "min ms", "median CPU ms");
         for (const Variant& v : variants) {
             const std::string first = v.first.compiled ? fmt::format("{:.0f} ms", v.first.totalMs()) : "(same code)";
             auto part = [&](double ms) { return v.first.compiled ? fmt::format("{:.0f}", ms) : std::string("-"); };
-            std::printf("%-36s %12s %9s %9s %9s %10.2f %10.2f %12.2f\n", v.name.c_str(), first.c_str(), part(v.first.sourceMs).c_str(),
+            std::printf("%-44s %12s %9s %9s %9s %10.2f %10.2f %12.2f\n", v.name.c_str(), first.c_str(), part(v.first.sourceMs).c_str(),
                         part(v.first.compileMs).c_str(), part(v.first.drawMs).c_str(), median(v.times.wall),
                         *std::min_element(v.times.wall.begin(), v.times.wall.end()), median(v.times.cpu));
         }
@@ -128,7 +167,9 @@ int main(int argc, char** argv) {
                     " a program not yet compiled = shader source generation + GL compile and link of both passes +\n"
                     " the draw with glFinish, which on llvmpipe holds the JIT of the shader variant; Mesa's on-disk\n"
                     " shader cache is %s. \"(same code)\": an earlier variant compiled its program (another size\n"
-                    " or the same code).)\n",
+                    " or the same code). \"bare networks\": one full-screen pass of only the offset fetch and network,\n"
+                    " the pyramid fetch and the decoder (app/bare_network.h), every pixel covered: the floor of the\n"
+                    " networks' arithmetic on this rasteriser.)\n",
                     frames, warmCache ? "on (--warm-cache)" : "off");
     } catch (const std::exception& e) {
         std::fprintf(stderr, "neumip-bench: %s\n", e.what());
