@@ -15,9 +15,9 @@ int main(int argc, char** argv) {
     CLI::App app{"Render a NeuMIP material live: left-drag moves the light, right-drag orbits, scroll zooms."};
     neumip::viewer::ViewerOptions o;
     std::vector<std::string> paths;
-    std::string material, scene, screenshot, windowScreenshot, precision = "half";
+    std::string material, scene, screenshot, windowScreenshot, precision = "half", inputScript, frameLog;
     std::string screenshotFolder = ".";
-    bool noPanel = false, noVsync = false;
+    bool noPanel = false, noVsync = false, noBackground = false;
     app.add_option("paths", paths, "NAME.neumip folders or folders holding them (added to the picker after materials/)");
     app.add_option("--material", material, "material to open (default: materials/wool_twisted.neumip, else the first found)");
     app.add_option("--scene", scene, "start from the first shot of this scene file (docs/scene-format.md)")->check(CLI::ExistingFile);
@@ -28,6 +28,13 @@ int main(int argc, char** argv) {
     app.add_option("--window-screenshot", windowScreenshot, "after --frames: the whole window (render and panel) as PNG");
     app.add_option("--screenshot-dir", screenshotFolder, "where the S key writes neumip-view-N.png and .json");
     app.add_option("--render-scale", o.renderScale, "render size relative to the window (1, 0.5, 0.25)")->check(CLI::Range(0.05f, 1.0f));
+    app.add_option("--interactive-scale", o.interactiveScale,
+                   "render size factor while dragging or scrolling, full size once the input stops (1: off)")
+        ->check(CLI::Range(0.05f, 1.0f));
+    app.add_flag("--no-background-compile", noBackground, "compile new shaders on the main thread (the frame waits)");
+    app.add_option("--input-script", inputScript, "replay this interaction (docs/viewer.md), print per-phase frame times, exit")
+        ->check(CLI::ExistingFile);
+    app.add_option("--frame-log", frameLog, "with --input-script: every frame's time as CSV");
     app.add_option("--latents", precision, "latent texture precision")->check(CLI::IsMember({"half", "float"}));
     app.add_flag("--no-panel", noPanel, "start with the panel and the light indicator hidden (H toggles)");
     app.add_flag("--no-vsync", noVsync, "do not wait for the display's refresh");
@@ -52,6 +59,9 @@ int main(int argc, char** argv) {
     o.windowScreenshot = windowScreenshot;
     o.screenshotFolder = screenshotFolder;
     o.showPanel = !noPanel;
+    o.backgroundCompile = !noBackground;
+    o.inputScript = inputScript;
+    o.frameLog = frameLog;
     o.vsync = !noVsync;
     o.latents = precision == "float" ? neumip::LatentPrecision::Float : neumip::LatentPrecision::Half;
     try {

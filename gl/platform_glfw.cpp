@@ -36,7 +36,7 @@ public:
 
 class GlfwPlatformImpl final : public GlfwPlatform {
 public:
-    explicit GlfwPlatformImpl(const PlatformOptions& o) {
+    explicit GlfwPlatformImpl(const PlatformOptions& o, GLFWwindow* share = nullptr) {
         for (int minor : {5, 3}) {
             glfwDefaultWindowHints();
             glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, minor == 5 ? 4 : 3);
@@ -45,7 +45,7 @@ public:
             glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
             glfwWindowHint(GLFW_VISIBLE, o.window ? GLFW_TRUE : GLFW_FALSE);
             glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
-            window_ = glfwCreateWindow(o.width, o.height, o.title.c_str(), nullptr, nullptr);
+            window_ = glfwCreateWindow(o.width, o.height, o.title.c_str(), nullptr, share);
             if (window_) break;
         }
         // library_ ends GLFW (when this was its only user) if the constructor throws.
@@ -80,6 +80,15 @@ private:
 
 std::unique_ptr<GlfwPlatform> createGlfwWindowPlatform(const PlatformOptions& options) {
     return std::make_unique<GlfwPlatformImpl>(options);
+}
+
+std::unique_ptr<GlfwPlatform> createGlfwSharedPlatform(const GlfwPlatform& window) {
+    PlatformOptions o;
+    o.width = o.height = 1;
+    o.window = false;
+    o.vsync = false;
+    o.title = "neumip-compile";
+    return std::make_unique<GlfwPlatformImpl>(o, window.window());
 }
 
 std::unique_ptr<Platform> createGlfwPlatform(const PlatformOptions& options) { return createGlfwWindowPlatform(options); }

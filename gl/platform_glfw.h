@@ -18,6 +18,12 @@ public:
 
 std::unique_ptr<GlfwPlatform> createGlfwWindowPlatform(const PlatformOptions& options);
 
+// A hidden 1x1 window whose context shares objects (programs, textures, buffers) with `window`'s,
+// for compiling on another thread. Create it (and destroy it) on the thread that runs GLFW's
+// events; it is current on the calling thread afterwards, so make the caller's own context current
+// again before another thread takes this one.
+std::unique_ptr<GlfwPlatform> createGlfwSharedPlatform(const GlfwPlatform& window);
+
 // How many GlfwPlatforms hold GLFW initialised now (for the tests): 0 once the last has ended.
 int glfwUsers();
 

@@ -4,7 +4,7 @@ namespace neumip::viewer {
 
 bool MaterialSlot::load(const std::filesystem::path& folder) {
     try {
-        auto loaded = std::make_unique<Material>(loadMaterial(folder));
+        auto loaded = std::make_shared<const Material>(loadMaterial(folder));
         current_ = std::move(loaded);
         path_ = folder;
         error_.clear();
@@ -13,6 +13,12 @@ bool MaterialSlot::load(const std::filesystem::path& folder) {
         error_ = e.what();
         return false;
     }
+}
+
+void MaterialSlot::adopt(std::shared_ptr<const Material> material, const std::filesystem::path& folder) {
+    current_ = std::move(material);
+    path_ = folder;
+    error_.clear();
 }
 
 }  // namespace neumip::viewer

@@ -32,6 +32,7 @@ void materialSection(ViewerState& state, const PanelInfo& info, PanelActions& ac
         ImGui::TextDisabled("%d² texels, %d levels, %d channels%s", m.pyramid.resolution, m.pyramid.levelCount(),
                             m.pyramid.channels, m.offset ? ", offset" : "");
     }
+    if (!info.status.empty()) ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.4f, 1.0f), "%s", info.status.c_str());
     if (!info.materialError.empty()) {
         ImGui::PushTextWrapPos(0.0f);
         ImGui::TextColored(kErrorColour, "%s", info.materialError.c_str());
@@ -121,6 +122,10 @@ void cameraSection(ViewerState& state, PanelActions& actions) {
     else ImGui::SliderFloat("extent", &c.extent, 0.01f, 100.0f, "%.3f", ImGuiSliderFlags_Logarithmic);
     int scale = state.renderScale >= 1.0f ? 0 : state.renderScale >= 0.5f ? 1 : 2;
     if (ImGui::Combo("render size", &scale, "window\0half\0quarter\0")) state.renderScale = scale == 0 ? 1.0f : scale == 1 ? 0.5f : 0.25f;
+    int moving = state.interactiveScale >= 1.0f ? 0 : state.interactiveScale >= 0.5f ? 1 : state.interactiveScale >= 0.33f ? 2 : 3;
+    if (ImGui::Combo("while moving", &moving, "full size\0half\0third\0quarter\0"))
+        state.interactiveScale = moving == 0 ? 1.0f : moving == 1 ? 0.5f : moving == 2 ? 1.0f / 3.0f : 0.25f;
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("render size while dragging or scrolling; full size once the input stops");
     if (ImGui::Checkbox("vsync", &state.vsync)) actions.vsyncChanged = true;
     ImGui::SameLine();
     ImGui::Checkbox("redraw every frame", &state.continuous);
@@ -134,7 +139,8 @@ void statsSection(const PanelInfo& info) {
     ImGui::Text("material pass %.2f ms (GL timer query)", info.gpuMs);
     ImGui::Text("%.2f ms/frame, %.1f fps", info.frameMs, info.frameMs > 0.0 ? 1000.0 / info.frameMs : 0.0);
     ImGui::Text("first frame %.0f ms after launch", info.firstFrameMs);
-    ImGui::Text("render %dx%d", info.renderWidth, info.renderHeight);
+    ImGui::Text("render %dx%d%s", info.renderWidth, info.renderHeight, info.reduced ? " (reduced while moving)" : "");
+    ImGui::TextDisabled("shaders compile %s", info.background ? "in the background" : "on the main thread");
     ImGui::PushTextWrapPos(0.0f);
     ImGui::TextDisabled("%s | %s | %s", info.backend.c_str(), info.glRenderer.c_str(), info.glVersion.c_str());
     ImGui::PopTextWrapPos();

@@ -17,6 +17,9 @@ struct PanelInfo {
     double firstFrameMs = 0.0;   // launch -> first rendered frame on screen
     int renderWidth = 0, renderHeight = 0;
     bool compiling = false;      // this frame shows the previous image while a shader compiles
+    std::string status;          // background work in flight ("compiling shader ...")
+    bool reduced = false;        // the image on screen was rendered at the interactive scale
+    bool background = false;     // programs compile on a worker thread
 };
 
 struct PanelActions {

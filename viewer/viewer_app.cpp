@@ -4,7 +4,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <future>
 #include <optional>
+#include <set>
+#include <string_view>
 
 #include <GLFW/glfw3.h>
 #include <fmt/format.h>
@@ -15,8 +19,12 @@
 #include "gl/context.h"
 #include "gl/platform_glfw.h"
 #include "render/renderer.h"
+#include "viewer/background_compiler.h"
+#include "viewer/frame_log.h"
 #include "viewer/gpu_timer.h"
 #include "viewer/input.h"
+#include "viewer/input_script.h"
+#include "viewer/interaction_scale.h"
 #include "viewer/launch_clock.h"
 #include "viewer/light_mapping.h"
 #include "viewer/material_catalog.h"
@@ -50,6 +58,31 @@ Shot defaultShot(int width, int height) {
     return s;
 }
 
+// The shot with what does not change the rendered image cleared: exposure (applied by present)
+// and the size (set by the frame loop). Equal strings: equal images.
+std::string imageOf(Shot s) {
+    s.exposure = 0.0f;
+    s.width = s.height = 0;
+    return s.toJson("/").dump();
+}
+
+// `want` drawn with the program of `drawn`: the fields that select the program (those that
+// drawFrame's error recovery restores) are taken from the last drawn shot.
+Shot withProgramOf(Shot want, const Shot& drawn) {
+    want.mesh = drawn.mesh, want.view = drawn.view, want.latentChannel = drawn.latentChannel;
+    want.camera.type = drawn.camera.type, want.light.type = drawn.light.type;
+    want.offset = drawn.offset, want.shadow = drawn.shadow, want.mode = drawn.mode;
+    return want;
+}
+
+// Mesa reads MESA_SHADER_CACHE_DISABLE as a boolean (util/debug.c: "true", "1", "yes", ...).
+bool mesaShaderCacheDisabled() {
+    const char* v = std::getenv("MESA_SHADER_CACHE_DISABLE");
+    if (!v) return false;
+    const std::string_view s(v);
+    return s == "1" || s == "true" || s == "TRUE" || s == "yes" || s == "y" || s == "on";
+}
+
 class Viewer {
 public:
     explicit Viewer(const ViewerOptions& o) : options_(o) {
@@ -65,9 +98,13 @@ public:
         fs::path material = !o.material.empty() ? o.material
                             : !o.scene.empty()  ? shot.material
                                                 : defaultMaterial(state_.materials, o.materialFolders);
-        const auto loadStart = Clock::now();
-        if (!slot_.load(material)) throw MaterialError(slot_.error());
-        materialMs_ = msSince(loadStart);
+        // The material loads while the window and GL start (both take a while on llvmpipe).
+        std::future<bool> loaded = std::async(std::launch::async, [this, material] {
+            const auto loadStart = Clock::now();
+            const bool ok = slot_.load(material);
+            materialMs_ = msSince(loadStart);
+            return ok;
+        });
         // One spelling of each material path (the catalogue's), so the picker finds the current one.
         shot.material = fs::weakly_canonical(material);
         if (std::find(state_.materials.begin(), state_.materials.end(), shot.material) == state_.materials.end())
@@ -75,6 +112,8 @@ public:
         if (shot.light.type == Light::Type::Point) state_.lightDistance = glm::length(shot.light.position - shot.camera.target);
         state_.shot = state_.initial = shot;
         state_.renderScale = o.renderScale;
+        state_.interactiveScale = o.interactiveScale;
+        if (!o.inputScript.empty()) script_ = loadInputScript(o.inputScript);
         state_.vsync = o.vsync;
         state_.showPanel = o.showPanel;
 
@@ -90,14 +129,20 @@ public:
         surface_ = platform.get();
         context_ = std::make_unique<gl::Context>(std::move(platform));
         renderer_.emplace(*context_);
+        if (!loaded.get()) throw MaterialError(slot_.error());
         renderer_->setMaterial(*slot_.current(), o.latents);
         timer_ = GpuTimer(context_->api());
         initImGui();
         windowMs_ = msSince(windowStart);
+        if (o.backgroundCompile && mesaShaderCacheDisabled())
+            backgroundOff_ = "background compile off: Mesa's shader cache is disabled (MESA_SHADER_CACHE_DISABLE)";
+        else if (!o.backgroundCompile)
+            backgroundOff_ = "background compile off (--no-background-compile)";
         if (o.fullscreen) toggleFullscreen();
     }
 
     ~Viewer() {
+        background_.reset();  // its window goes before GLFW does
         ImGui_ImplOpenGL3_Shutdown();
         ImGui_ImplGlfw_Shutdown();
         ImGui::DestroyContext();
@@ -107,13 +152,23 @@ public:
 
 private:
     void initImGui();
-    void handleInput(float seconds);
+    InputFrame windowInput(float seconds) const;
+    void applyFrameInput(const InputFrame& in);
     void applyActions(const PanelActions& a);
     void selectMaterial(const fs::path& path);
+    void requestMaterial(const fs::path& path);
+    void startBackground();
+    void takeBackgroundResults();
+    // state_.shot, or with the last drawn program while the new one compiles; none: keep the last
+    // image (the old program is not at hand either).
+    std::optional<Shot> shotToDraw();
+    void runScriptStep(float seconds, glm::vec2 windowSize);
+    void endScriptFrame(double ms, bool drew, bool reduced, bool compiled);
+    bool idle() const;
     void toggleFullscreen();
     void saveKeyScreenshot();
-    bool mustDraw() const;
-    bool drawFrame();  // false: the draw failed (message shown, last good settings restored)
+    bool mustDraw(const Shot& shot) const;
+    bool drawFrame(const Shot& shot);  // false: the draw failed (message shown, last good settings restored)
     PanelInfo panelInfo(int renderWidth, int renderHeight) const;
     void report() const;
 
@@ -134,6 +189,35 @@ private:
     Renderer::DrawTimes firstDraw_;  // the parts of the first draw
     double startMs_ = 0, materialMs_ = 0, windowMs_ = 0, firstDrawMs_ = 0, firstFrameMs_ = 0, noteFrameMs_ = 0;
     int windowedPos_[2] = {0, 0}, windowedSize_[2] = {0, 0};
+
+    // Interactive scale: frames drawn while input changes the image are rendered smaller.
+    InteractionScale interaction_;
+    std::optional<Clock::time_point> lastInput_;
+    bool reducedShown_ = false;  // the image on screen was rendered at the interactive scale
+    // Background compile: the worker warms programs (and loads materials); until then the old
+    // program (and the old material) is drawn.
+    std::unique_ptr<BackgroundCompiler> background_;
+    std::string backgroundOff_;      // why there is no worker (shown with the compiling note)
+    std::set<ProgramKey> warm_;      // programs the worker compiled (or failed: the main draw reports)
+    int programJob_ = 0;             // the job warming requestedKey_; 0: none
+    std::optional<ProgramKey> requestedKey_;
+    int materialJob_ = 0;            // the job loading pendingMaterial_; 0: none
+    fs::path pendingMaterial_;
+    std::string status_;             // "compiling shader ...", shown in the panel
+    RollingMedian warmDrawMs_;       // main-thread draws of programs the worker compiled
+    double warmDrawWorstMs_ = 0.0, uploadWorstMs_ = 0.0;
+    int warmDraws_ = 0;
+    double firstFullFrameMs_ = 0.0;
+    // --input-script
+    std::optional<InputScript> script_;
+    bool scriptStarted_ = false, scriptDone_ = false;
+    size_t step_ = 0;
+    int stepFrame_ = 0;
+    Clock::time_point stepStart_;
+    std::string phase_;
+    std::vector<FrameRecord> records_;
+    bool pendingThisFrame_ = false;
+    double lastDrawMs_ = 0.0;
 };
 
 void Viewer::initImGui() {
@@ -154,7 +238,7 @@ void Viewer::initImGui() {
     ImGui_ImplOpenGL3_Init("#version 330 core");
 }
 
-void Viewer::handleInput(float seconds) {
+InputFrame Viewer::windowInput(float seconds) const {
     const ImGuiIO& io = ImGui::GetIO();
     InputFrame in;
     in.windowSize = {io.DisplaySize.x, io.DisplaySize.y};
@@ -176,6 +260,10 @@ void Viewer::handleInput(float seconds) {
     in.keyPan = {float(ImGui::IsKeyDown(GLFW_KEY_RIGHT)) - float(ImGui::IsKeyDown(GLFW_KEY_LEFT)),
                  float(ImGui::IsKeyDown(GLFW_KEY_UP)) - float(ImGui::IsKeyDown(GLFW_KEY_DOWN))};
     in.seconds = seconds;
+    return in;
+}
+
+void Viewer::applyFrameInput(const InputFrame& in) {
     const InputActions a = applyInput(state_, in);
     leftDragging_ = a.draggingLight;
     if (a.screenshot) screenshotRequested_ = true;
@@ -192,6 +280,86 @@ void Viewer::selectMaterial(const fs::path& path) {
     }
 }
 
+// With the worker: the material loads and its program compiles there; the current one stays on
+// screen until both are done (takeBackgroundResults).
+void Viewer::requestMaterial(const fs::path& path) {
+    if (!background_) return selectMaterial(path);
+    pendingMaterial_ = path;
+    materialJob_ = background_->submit({state_.shot, nullptr, path});
+}
+
+void Viewer::startBackground() {
+    if (background_ || !backgroundOff_.empty()) return;
+    try {
+        std::unique_ptr<gl::GlfwPlatform> p = gl::createGlfwSharedPlatform(*static_cast<gl::GlfwPlatform*>(&context_->platform()));
+        context_->makeCurrent();  // creating the window made its context current here
+        background_ = std::make_unique<BackgroundCompiler>(std::move(p), options_.latents);
+    } catch (const std::exception& e) {
+        context_->makeCurrent();
+        backgroundOff_ = fmt::format("background compile off: {}", e.what());
+        std::fprintf(stderr, "neumip-view: %s\n", backgroundOff_.c_str());
+    }
+}
+
+void Viewer::takeBackgroundResults() {
+    if (!background_) return;
+    while (std::optional<BackgroundCompiler::Result> r = background_->poll()) {
+        if (r->key) warm_.insert(*r->key);
+        if (r->id == programJob_) {
+            // A failed compile is marked warm too: the main draw then fails with the message and
+            // undoes the switch (drawFrame).
+            if (!r->key && r->material == slot_.shared()) warm_.insert(renderer_->programKey(r->shot));
+            programJob_ = 0;
+            requestedKey_.reset();
+        }
+        if (r->id != materialJob_) continue;
+        materialJob_ = 0;
+        if (!r->material) {
+            slot_.setError(r->error);
+            state_.message = r->error;
+            state_.messageIsError = true;
+            continue;
+        }
+        const auto start = Clock::now();
+        slot_.adopt(r->material, pendingMaterial_);
+        renderer_->setMaterial(*slot_.current(), options_.latents);
+        uploadWorstMs_ = std::max(uploadWorstMs_, msSince(start));
+        state_.shot.material = fs::weakly_canonical(pendingMaterial_);
+        state_.message = fmt::format("loaded {}", pendingMaterial_.filename().string());
+        state_.messageIsError = false;
+        if (!r->key) warm_.insert(renderer_->programKey(r->shot));
+    }
+}
+
+std::optional<Shot> Viewer::shotToDraw() {
+    const Shot& want = state_.shot;
+    status_.clear();
+    auto old = [&]() -> std::optional<Shot> {
+        Shot s = withProgramOf(want, *drawn_);
+        if (renderer_->hasProgram(s) || warm_.count(renderer_->programKey(s))) return s;
+        return std::nullopt;
+    };
+    if (materialJob_) {
+        status_ = fmt::format("loading {} ...", pendingMaterial_.filename().string());
+        return drawn_ ? old() : want;
+    }
+    // The first frame and runs without a worker compile on this thread (with the note first).
+    if (!background_ || !drawn_ || renderer_->hasProgram(want)) return want;
+    const ProgramKey key = renderer_->programKey(want);
+    if (warm_.count(key)) return want;
+    if (requestedKey_ != key) {
+        programJob_ = background_->submit({want, slot_.shared(), {}});
+        requestedKey_ = key;
+    }
+    status_ = "compiling shader ...";
+    return old();
+}
+
+bool Viewer::idle() const {
+    return !materialJob_ && !programJob_ && drawn_ && !reducedShown_ && imageOf(*drawn_) == imageOf(state_.shot) &&
+           (!background_ || !background_->busy());
+}
+
 void Viewer::applyActions(const PanelActions& a) {
     if (a.rescan) {
         state_.materials = findMaterials(state_.materialFolders);
@@ -199,7 +367,7 @@ void Viewer::applyActions(const PanelActions& a) {
         if (std::find(state_.materials.begin(), state_.materials.end(), current) == state_.materials.end())
             state_.materials.push_back(current);
     }
-    if (a.material && *a.material < state_.materials.size()) selectMaterial(state_.materials[*a.material]);
+    if (a.material && *a.material < state_.materials.size()) requestMaterial(state_.materials[*a.material]);
     if (a.reset) resetView(state_);
     if (a.vsyncChanged) surface_->setVsync(state_.vsync);
     if (a.screenshot) screenshotRequested_ = true;
@@ -233,34 +401,42 @@ void Viewer::saveKeyScreenshot() {
     std::fprintf(stderr, "neumip-view: %s\n", state_.message.c_str());
 }
 
-bool Viewer::mustDraw() const {
+bool Viewer::mustDraw(const Shot& shot) const {
     if (!drawn_ || options_.frames > 0 || state_.continuous) return true;
     // The image is redrawn when anything that changes it changed; exposure only changes the display.
-    Shot a = state_.shot, b = *drawn_;
+    Shot a = shot, b = *drawn_;
     a.exposure = b.exposure = 0.0f;
     return a.toJson("/") != b.toJson("/");
 }
 
-bool Viewer::drawFrame() {
+bool Viewer::drawFrame(const Shot& shot) {
+    const auto start = Clock::now();
     try {
         const bool first = !drawn_.has_value() && firstDrawMs_ == 0.0;
-        const auto start = Clock::now();
+        const bool warmed = background_ && !renderer_->hasProgram(shot);
         timer_.begin();
         // draw() returns the time of the draw alone; the wall time here also holds the shader
         // generation and compile of a new program (the first frame's cost).
-        renderer_->draw(state_.shot);
+        renderer_->draw(shot);
         timer_.end();
         const double ms = msSince(start);
+        lastDrawMs_ = ms;
         if (first) {
             firstDrawMs_ = ms;
             firstDraw_ = renderer_->lastDraw();
         } else {
             drawMs_.add(ms);
         }
-        drawn_ = state_.shot;
+        if (warmed && !first) {  // the program came from the worker's compile, via Mesa's disk cache
+            warmDrawMs_.add(ms);
+            warmDrawWorstMs_ = std::max(warmDrawWorstMs_, ms);
+            ++warmDraws_;
+        }
+        drawn_ = shot;
         return true;
     } catch (const std::exception& e) {
         timer_.end();
+        lastDrawMs_ = msSince(start);
         state_.message = e.what();
         state_.messageIsError = true;
         std::fprintf(stderr, "neumip-view: %s\n", e.what());
@@ -287,7 +463,62 @@ PanelInfo Viewer::panelInfo(int renderWidth, int renderHeight) const {
     info.firstFrameMs = firstFrameMs_;
     info.renderWidth = renderWidth;
     info.renderHeight = renderHeight;
+    info.status = status_;
+    info.reduced = reducedShown_;
+    info.background = background_ != nullptr;
     return info;
+}
+
+// The script's frame: the step's synthetic input and, on its first frame, its panel action.
+void Viewer::runScriptStep(float seconds, glm::vec2 windowSize) {
+    const ScriptStep& step = script_->steps[step_];
+    if (stepFrame_ == 0) {
+        stepStart_ = Clock::now();
+        if (step.action == ScriptStep::Action::Material) {
+            const auto it = std::find_if(state_.materials.begin(), state_.materials.end(), [&](const fs::path& m) {
+                return m.filename() == step.name || m.filename() == step.name + ".neumip";
+            });
+            if (it == state_.materials.end())
+                throw InputScriptError(fmt::format("{}: step {}: no material \"{}\" in the picker", options_.inputScript.string(),
+                                                   step_ + 1, step.name));
+            requestMaterial(*it);
+        } else if (step.action == ScriptStep::Action::Toggle) {
+            bool& option = step.name == "offset" ? state_.shot.offset : state_.shot.shadow;
+            option = !option;
+        }
+    }
+    phase_ = step.phase;
+    applyFrameInput(scriptInput(step, stepFrame_, windowSize, seconds));
+}
+
+// After the swap: logs the frame and moves to the next step when this one is over.
+void Viewer::endScriptFrame(double ms, bool drew, bool reduced, bool compiled) {
+    FrameRecord r;
+    r.frame = int(records_.size());
+    r.phase = phase_;
+    r.ms = ms;
+    r.drew = drew;
+    r.reduced = reduced;
+    r.compiled = compiled;
+    r.pending = pendingThisFrame_;
+    r.width = drew ? drawn_->width : 0;
+    r.height = drew ? drawn_->height : 0;
+    r.drawMs = drew ? lastDrawMs_ : 0.0;
+    r.compileMs = drew && compiled ? renderer_->lastDraw().sourceMs + renderer_->lastDraw().compileMs : 0.0;
+    records_.push_back(r);
+    const ScriptStep& step = script_->steps[step_];
+    ++stepFrame_;
+    bool over = stepFrame_ >= step.frames;
+    if (step.untilIdle()) {
+        over = idle();
+        if (!over && msSince(stepStart_) > step.timeoutSeconds * 1e3) {
+            std::fprintf(stderr, "neumip-view: step %zu (%s) not idle after %.0f s\n", step_ + 1, step.phase.c_str(), step.timeoutSeconds);
+            over = true;
+        }
+    }
+    if (!over) return;
+    stepFrame_ = 0;
+    if (++step_ == script_->steps.size()) scriptDone_ = true;
 }
 
 int Viewer::run() {
@@ -296,8 +527,17 @@ int Viewer::run() {
     bool lastSwapDrew = false;
     while (!glfwWindowShouldClose(window_)) {
         // Nothing changes without input when the image is up to date: sleep until an event (the
-        // timeout lets the panel's own timers, e.g. tooltips, run).
-        if (idleFrames_ > 2 && options_.frames == 0) glfwWaitEventsTimeout(0.25);
+        // timeout lets the panel's own timers, e.g. tooltips, run). While the worker compiles, wake
+        // often enough to notice it is done, and leave it the CPU in between; a reduced image is
+        // refined once the input has settled.
+        const bool scripted = scriptStarted_ && !scriptDone_;
+        const bool pending = materialJob_ || programJob_;
+        const double sinceInput = lastInput_ ? msSince(*lastInput_) * 1e-3 : -1.0;
+        double wait = idleFrames_ > 2 && options_.frames == 0 ? 0.25 : 0.0;
+        if (reducedShown_) wait = std::min(wait, secondsUntilRefine(interaction_, sinceInput));
+        if (pending) wait = 0.03;
+        if (scripted) wait = std::min(wait, 0.03);  // scripts give no events: never sleep long
+        if (wait > 0.0) glfwWaitEventsTimeout(wait);
         else glfwPollEvents();
         const auto [fbWidth, fbHeight] = surface_->framebufferSize();
         if (fbWidth <= 0 || fbHeight <= 0) {  // minimised: nothing to draw, sleep until something happens
@@ -308,26 +548,58 @@ int Viewer::run() {
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
-        handleInput(seconds);
+        const Shot before = state_.shot;
+        if (scripted) runScriptStep(seconds, {ImGui::GetIO().DisplaySize.x, ImGui::GetIO().DisplaySize.y});
+        else applyFrameInput(windowInput(seconds));
 
         Shot& s = state_.shot;
-        s.width = std::max(1, int(std::lround(fbWidth * state_.renderScale)));
-        s.height = std::max(1, int(std::lround(fbHeight * state_.renderScale)));
-        if (state_.showPanel) applyActions(drawPanel(state_, panelInfo(s.width, s.height)));
+        if (state_.showPanel) {
+            PanelInfo info = panelInfo(s.width, s.height);
+            applyActions(drawPanel(state_, info));
+        }
+        // Input that changed the image (a drag, a scroll, a panel slider) renders it reduced until
+        // it settles; a switch of program (a toggle) does not: its new image comes later.
+        const bool active = imageOf(withProgramOf(s, before)) != imageOf(before);
+        interaction_.scale = state_.interactiveScale;
+        if (active) lastInput_ = Clock::now();
+        float factor = interactionFactor(interaction_, active, lastInput_ ? msSince(*lastInput_) * 1e-3 : -1.0);
+        auto sizeShot = [&](Shot& shot) {
+            shot.width = std::max(1, int(std::lround(fbWidth * state_.renderScale * factor)));
+            shot.height = std::max(1, int(std::lround(fbHeight * state_.renderScale * factor)));
+        };
+        sizeShot(s);
 
-        bool drew = false;
-        // A new program compiles inside draw() and blocks for a moment: show the last image with a
-        // note for one frame first, so the window says what it is doing.
-        if (!renderer_->hasProgram(s) && !noteShown_) {
-            drawNote(drawn_ ? "compiling shader ..." : "compiling shader for the first frame ...");
+        takeBackgroundResults();
+        std::optional<Shot> next = shotToDraw();
+        // The first draw of a program the worker compiled still takes it from Mesa's disk cache on
+        // this thread, and the very first frame compiles here: those frames are drawn at the
+        // interactive scale, the next one refines them (not with --frames, whose screenshots are
+        // of full frames).
+        const bool firstOfProgram = next && !renderer_->hasProgram(*next) && (drawn_ ? background_ != nullptr : options_.frames == 0);
+        if (firstOfProgram && factor == 1.0f) {
+            factor = interaction_.scale;
+            sizeShot(*next);
+        }
+        pendingThisFrame_ = materialJob_ || programJob_;
+        bool drew = false, compiled = false;
+        // Without the worker a new program compiles inside draw() and blocks for a moment: show
+        // the last image with a note for one frame first, so the window says what it is doing.
+        if (!next) {
+            drawn_->exposure = s.exposure;
+        } else if (const Shot& shot = *next; !renderer_->hasProgram(shot) && !background_ && !noteShown_) {
+            std::string note = drawn_ ? "compiling shader ..." : "compiling shader for the first frame ...";
+            if (drawn_ && !backgroundOff_.empty()) note += "\n(" + backgroundOff_ + ")";
+            drawNote(note);
             noteShown_ = true;
-        } else if (mustDraw()) {
-            drew = drawFrame();
+        } else if (mustDraw(shot)) {
+            compiled = !renderer_->hasProgram(shot);
+            drew = drawFrame(shot);
             noteShown_ = false;
+            if (drew) reducedShown_ = factor < 1.0f;
         } else {
             drawn_->exposure = s.exposure;  // exposure is applied by present(): no new render needed
         }
-        idleFrames_ = drew ? 0 : idleFrames_ + 1;
+        idleFrames_ = drew || pendingThisFrame_ ? 0 : idleFrames_ + 1;
         if (state_.showPanel && s.mode == ShotMode::Mesh) {
             const glm::vec3 d = s.light.type == Light::Type::Directional ? s.light.direction : s.light.position - s.camera.target;
             drawLightIndicator(lightDirectionToDisk(d, OrbitCamera::fromCamera(s.camera).azimuth), leftDragging_);
@@ -348,13 +620,25 @@ int Viewer::run() {
                 writeImage(options_.windowScreenshot, readWindow(context_->api(), fbWidth, fbHeight));
         }
         surface_->present();
+        const double frameMs = msSince(lastSwap);
         if (!drew && noteFrameMs_ == 0.0) noteFrameMs_ = millisecondsSinceLaunch();
         if (drew && firstFrameMs_ == 0.0) firstFrameMs_ = millisecondsSinceLaunch();
-        if (drew && lastSwapDrew) frameMs_.add(msSince(lastSwap));
+        if (drew && !reducedShown_ && firstFullFrameMs_ == 0.0) firstFullFrameMs_ = millisecondsSinceLaunch();
+        if (drew && lastSwapDrew) frameMs_.add(frameMs);
         lastSwap = Clock::now();
         lastSwapDrew = drew;
         while (std::optional<double> gpu = timer_.poll()) gpuMs_.add(*gpu);
-        if (last) break;
+        if (scripted) endScriptFrame(frameMs, drew, drew && reducedShown_, compiled);
+        // The worker starts once the first frame is on screen, so its window and context cost the
+        // first frame nothing; the script starts once that frame is up and nothing is pending.
+        if (drawn_) startBackground();
+        if (script_ && !scriptStarted_ && idle()) scriptStarted_ = true;
+        if (last || scriptDone_) break;
+    }
+    if (script_) {
+        if (!options_.frameLog.empty()) writeFrameLog(options_.frameLog, records_);
+        std::printf("%s", formatSummary(summarize(records_), firstFrameMs_, firstFullFrameMs_).c_str());
+        std::fflush(stdout);
     }
     report();
     return 0;
@@ -371,6 +655,12 @@ void Viewer::report() const {
                  context_->backendName(), context_->renderer().c_str(), context_->version().c_str(), firstFrameMs_,
                  startMs_, materialMs_, windowMs_, noteFrameMs_, firstDrawMs_, firstDraw_.sourceMs,
                  firstDraw_.compileMs, firstDraw_.drawMs, gpuMs_.size(), gpuMs_.median(), drawMs_.median(), frameMs_.median());
+    if (warmDraws_ > 0)
+        std::fprintf(stderr,
+                     "neumip-view: %d main-thread draws of programs compiled in the background: median %.1f ms, worst %.1f ms "
+                     "(material upload worst %.1f ms)\n",
+                     warmDraws_, warmDrawMs_.median(), warmDrawWorstMs_, uploadWorstMs_);
+    if (!backgroundOff_.empty()) std::fprintf(stderr, "neumip-view: %s\n", backgroundOff_.c_str());
 }
 
 }  // namespace
