@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
     app.add_option("--screenshot-dir", screenshotFolder, "where the S key writes neumip-view-N.png and .json");
     app.add_option("--render-scale", o.renderScale, "render size relative to the window (1, 0.5, 0.25)")->check(CLI::Range(0.05f, 1.0f));
     app.add_option("--interactive-scale", o.interactiveScale,
-                   "render size factor while dragging or scrolling, full size once the input stops (1: off)")
+                   "render size factor while dragging or scrolling (default 1/3), full size once the input stops (1: off)")
         ->check(CLI::Range(0.05f, 1.0f));
     app.add_flag("--no-background-compile", noBackground, "compile new shaders on the main thread (the frame waits)");
     app.add_option("--input-script", inputScript, "replay this interaction (docs/viewer.md), print per-phase frame times, exit")

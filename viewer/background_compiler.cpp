@@ -109,9 +109,14 @@ BackgroundCompiler::Result BackgroundCompiler::work(Renderer& renderer, const Jo
             held_ = r.material;
             r.uploadMs = msSince(start);
         }
-        // The program and its JIT do not depend on the size: a few pixels compile the same code.
+        // A few pixels compile the same code as the full size, with one catch: llvmpipe's shader
+        // variant key holds whether each sampled texture's sides are powers of two, and the
+        // material pass samples the surface pass's targets, which have the shot's size. So the
+        // tiny size keeps that property of the shot's (else the viewer's draw JITs again).
+        auto tinySide = [](int n) { return n > 0 && (n & (n - 1)) == 0 ? 32 : 33; };
         Shot tiny = job.shot;
-        tiny.width = tiny.height = 32;
+        tiny.width = tinySide(job.shot.width);
+        tiny.height = tinySide(job.shot.height);
         renderer.draw(tiny);
         const Renderer::DrawTimes& t = renderer.lastDraw();
         r.compileMs = t.sourceMs + t.compileMs;

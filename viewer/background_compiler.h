@@ -28,7 +28,7 @@ namespace neumip::viewer {
 class BackgroundCompiler {
 public:
     struct Job {
-        Shot shot;                                 // its program is compiled (size ignored)
+        Shot shot;                                 // its program is compiled (drawn at a tiny size)
         std::shared_ptr<const Material> material;  // for this material, or
         std::filesystem::path load;                // (when material is null) the one loaded from here
     };

@@ -6,7 +6,7 @@
 namespace neumip::viewer {
 
 struct InteractionScale {
-    float scale = 0.5f;          // factor on each side of the render while interacting; 1: off
+    float scale = 1.0f / 3.0f;   // factor on each side of the render while interacting; 1: off
     double settleSeconds = 0.2;  // input still this long: back to full size
 };
 

@@ -75,6 +75,15 @@ Shot withProgramOf(Shot want, const Shot& drawn) {
     return want;
 }
 
+// Whether the context offers `name` (GL_KHR_parallel_shader_compile, for the report).
+bool hasExtension(const gl::Api& gl, std::string_view name) {
+    GLint n = 0;
+    gl.GetIntegerv(GL_NUM_EXTENSIONS, &n);
+    for (GLint k = 0; k < n; ++k)
+        if (name == reinterpret_cast<const char*>(gl.GetStringi(GL_EXTENSIONS, GLuint(k)))) return true;
+    return false;
+}
+
 // Mesa reads MESA_SHADER_CACHE_DISABLE as a boolean (util/debug.c: "true", "1", "yes", ...).
 bool mesaShaderCacheDisabled() {
     const char* v = std::getenv("MESA_SHADER_CACHE_DISABLE");
@@ -661,6 +670,9 @@ void Viewer::report() const {
                      "(material upload worst %.1f ms)\n",
                      warmDraws_, warmDrawMs_.median(), warmDrawWorstMs_, uploadWorstMs_);
     if (!backgroundOff_.empty()) std::fprintf(stderr, "neumip-view: %s\n", backgroundOff_.c_str());
+    std::fprintf(stderr, "neumip-view: GL_KHR_parallel_shader_compile %s, GL_ARB_parallel_shader_compile %s\n",
+                 hasExtension(context_->api(), "GL_KHR_parallel_shader_compile") ? "offered" : "not offered",
+                 hasExtension(context_->api(), "GL_ARB_parallel_shader_compile") ? "offered" : "not offered");
 }
 
 }  // namespace

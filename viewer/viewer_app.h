@@ -21,7 +21,7 @@ struct ViewerOptions {
     bool vsync = true;
     bool fullscreen = false;
     float renderScale = 1.0f;
-    float interactiveScale = 0.5f;    // render size factor while interacting (viewer/interaction_scale.h); 1: off
+    float interactiveScale = 1.0f / 3.0f;  // render size factor while interacting (viewer/interaction_scale.h); 1: off
     bool backgroundCompile = true;    // compile new programs on a worker thread (viewer/background_compiler.h)
     std::filesystem::path inputScript;  // replay this interaction (viewer/input_script.h), print the summary, exit
     std::filesystem::path frameLog;     // with inputScript: every frame's time as CSV

@@ -16,7 +16,7 @@ struct ViewerState {
     Shot initial;       // what R goes back to
     float lightDistance = 3.0f;  // point light: distance from the camera target
     float renderScale = 1.0f;    // render size / framebuffer size (1, 1/2, 1/4)
-    float interactiveScale = 0.5f;  // factor on it while the input moves the image (1: off)
+    float interactiveScale = 1.0f / 3.0f;  // factor on it while the input moves the image (1: off)
     bool vsync = true;
     bool showPanel = true;
     bool continuous = false;     // redraw every frame even when nothing changed (for timing)
