@@ -135,6 +135,7 @@ public:
         p.title = "neumip-view";
         std::unique_ptr<gl::GlfwPlatform> platform = gl::createGlfwWindowPlatform(p);
         window_ = platform->window();  // for input and the panel; drawing goes through surface_
+        windowPlatform_ = platform.get();
         surface_ = platform.get();
         context_ = std::make_unique<gl::Context>(std::move(platform));
         renderer_.emplace(*context_);
@@ -186,6 +187,7 @@ private:
     MaterialSlot slot_;
     std::unique_ptr<gl::Context> context_;
     gl::Surface* surface_ = nullptr;  // the window's, owned by context_
+    gl::GlfwPlatform* windowPlatform_ = nullptr;  // the same, owned by context_
     GLFWwindow* window_ = nullptr;
     std::optional<Renderer> renderer_;  // made once context_ exists
     GpuTimer timer_;
@@ -203,6 +205,7 @@ private:
     InteractionScale interaction_;
     std::optional<Clock::time_point> lastInput_;
     bool reducedShown_ = false;  // the image on screen was rendered at the interactive scale
+    int lastFbWidth_ = 0, lastFbHeight_ = 0;  // a window being resized counts as input
     // Background compile: the worker warms programs (and loads materials); until then the old
     // program (and the old material) is drawn.
     std::unique_ptr<BackgroundCompiler> background_;
@@ -295,12 +298,16 @@ void Viewer::requestMaterial(const fs::path& path) {
     if (!background_) return selectMaterial(path);
     pendingMaterial_ = path;
     materialJob_ = background_->submit({state_.shot, nullptr, path});
+    // The material job replaces a program job still queued; the program is asked for again once
+    // the material is in.
+    programJob_ = 0;
+    requestedKey_.reset();
 }
 
 void Viewer::startBackground() {
     if (background_ || !backgroundOff_.empty()) return;
     try {
-        std::unique_ptr<gl::GlfwPlatform> p = gl::createGlfwSharedPlatform(*static_cast<gl::GlfwPlatform*>(&context_->platform()));
+        std::unique_ptr<gl::GlfwPlatform> p = gl::createGlfwSharedPlatform(*windowPlatform_);
         context_->makeCurrent();  // creating the window made its context current here
         background_ = std::make_unique<BackgroundCompiler>(std::move(p), options_.latents);
     } catch (const std::exception& e) {
@@ -568,7 +575,9 @@ int Viewer::run() {
         }
         // Input that changed the image (a drag, a scroll, a panel slider) renders it reduced until
         // it settles; a switch of program (a toggle) does not: its new image comes later.
-        const bool active = imageOf(withProgramOf(s, before)) != imageOf(before);
+        const bool resized = fbWidth != lastFbWidth_ || fbHeight != lastFbHeight_;
+        lastFbWidth_ = fbWidth, lastFbHeight_ = fbHeight;
+        const bool active = imageOf(withProgramOf(s, before)) != imageOf(before) || (resized && drawn_);
         interaction_.scale = state_.interactiveScale;
         if (active) lastInput_ = Clock::now();
         float factor = interactionFactor(interaction_, active, lastInput_ ? msSince(*lastInput_) * 1e-3 : -1.0);
@@ -618,7 +627,7 @@ int Viewer::run() {
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
         if (drew) ++framesDrawn;
-        if (drew && screenshotRequested_) {
+        if (drew && !reducedShown_ && screenshotRequested_) {  // the full-size image, not a reduced one
             saveKeyScreenshot();
             screenshotRequested_ = false;
         }
