@@ -2,14 +2,14 @@
 # Trains the shipped materials from the reference datasets, one after another, each by one
 # seeded command (docs/training.md). The commands are printed before they run.
 #
-#   scripts/train-materials.sh [NAME ...]     default: the five shipped materials
+#   scripts/train-materials.sh [NAME ...]     default: the six shipped materials
 #   scripts/train-materials.sh variants       the report's size variants (materials/variants/)
 #
 # Environment: BUILD (build folder holding train/neumip-train, default build-train), THREADS
 # (default 1: measured faster than 2 on this machine, docs/training.md), PARALLEL=1 (train all
 # at once, one thread each, each with its log in out/train-NAME.log: on a 2-core machine every
 # run then gets the same share, and the budgets are training-time budgets), HIDDEN (network
-# width, default 25), RECIPE (default "--loss log --cosine-factored"), MINUTES_ALL (one budget
+# width, default 20; specular 25), RECIPE (default "--loss log --cosine-factored"), MINUTES_ALL (one budget
 # for all).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -19,34 +19,39 @@ TRAIN="$BUILD/train/neumip-train"
 
 # The shipped configuration: 256² pyramid, 8 levels, 7 channels, 4 x HIDDEN networks, and the
 # recipe the A/B of docs/training.md ("Recipe A/B") chose: query datasets (NAME_q), the
-# log-space loss, the cosine factored out of the decoder.
-HIDDEN=${HIDDEN:-25}
-COMMON="--resolution 256 --base-radius 0.5 --levels 8 --seed 1 --threads $THREADS --hidden $HIDDEN"
+# log-space loss, the cosine factored out of the decoder. Width 20 (docs/training.md, "Network
+# width"): within 0.1 dB of width 25 at level 0 on cliff, wool and wool_twisted, for 67 % of the
+# multiply-adds; specular keeps 25 (width 16 lost 0.73 dB there).
+HIDDEN=${HIDDEN:-20}
+COMMON="--resolution 256 --base-radius 0.5 --levels 8 --seed 1 --threads $THREADS"
 COMMON+=" --iterations 1000000 --batch 16384 --lr 3e-3 --final-lr 3e-4"
 RECIPE=${RECIPE:---loss log --cosine-factored}
 
 declare -A DATASET=([cliff]=cliff_q [specular]=specular_q [wool]=wool_q [wool_twisted]=wool_twisted_q
-                    [wool_twisted_nooffset]=wool_twisted_q)
+                    [wool_twisted_nooffset]=wool_twisted_q [cobbles]=cobbles)
 # specular keeps MSE + 0.1 L1: with the log loss its coarse levels overshot the rare bright
 # highlights by orders of magnitude (docs/training.md, "Shipped materials").
-declare -A EXTRA=([cliff]="$RECIPE" [specular]="${RECIPE/--loss log/--loss mse+l1}" [wool]="$RECIPE" [wool_twisted]="$RECIPE"
-                  [wool_twisted_nooffset]="$RECIPE --no-offset")
+declare -A EXTRA=([cliff]="$RECIPE" [specular]="${RECIPE/--loss log/--loss mse+l1}" [wool]="$RECIPE"
+                  [wool_twisted]="$RECIPE" [wool_twisted_nooffset]="$RECIPE --no-offset" [cobbles]="$RECIPE")
+declare -A WIDTH=([specular]=25)
 # Training-time budget in minutes (MINUTES overrides all).
-declare -A MINUTES=([cliff]=20 [specular]=20 [wool]=20 [wool_twisted]=20 [wool_twisted_nooffset]=20)
+declare -A MINUTES=([cliff]=20 [specular]=20 [wool]=20 [wool_twisted]=20 [wool_twisted_nooffset]=20 [cobbles]=20)
 if [ -n "${MINUTES_ALL:-}" ]; then for k in "${!MINUTES[@]}"; do MINUTES[$k]=$MINUTES_ALL; done; fi
 declare -A OUTDIR=()
 
 # Size variants of wool_twisted for the report's error-against-time plot (docs/report.md): the
 # same data, seed and budget, one size changed. --hidden sets both networks' width.
-# wool_twisted_c7h25 has the shipped sizes: a control trained under the same machine load as the
+# The variants are 25 wide unless named otherwise (the width they were made with); wool_twisted_c7h25
+# is the width-25 control trained under the same machine load as the
 # others (a time-bound run's step count depends on the load).
 # wool_twisted_wide has the shipped sizes too, trained on directions down to 8° above the horizon
 # (dataset wool_twisted_wide, scripts/make-datasets.sh) instead of 18°.
 VARIANTS=(wool_twisted_h16 wool_twisted_h48 wool_twisted_c4 wool_twisted_c12 wool_twisted_c7h25 wool_twisted_wide)
-declare -A VARIANT_SIZE=([wool_twisted_h16]="--hidden 16" [wool_twisted_h48]="--hidden 48")
+declare -A VARIANT_WIDTH=([wool_twisted_h16]=16 [wool_twisted_h48]=48)
 declare -A CHANNELS=([wool_twisted_c4]=4 [wool_twisted_c12]=12)
 for v in "${VARIANTS[@]}"; do
-  DATASET[$v]=wool_twisted; EXTRA[$v]="${VARIANT_SIZE[$v]:-}"; MINUTES[$v]=10; OUTDIR[$v]=materials/variants
+  WIDTH[$v]=${VARIANT_WIDTH[$v]:-25}
+  DATASET[$v]=wool_twisted; EXTRA[$v]=""; MINUTES[$v]=10; OUTDIR[$v]=materials/variants
 done
 DATASET[wool_twisted_wide]=wool_twisted_wide
 declare -A DESCRIPTION=(
@@ -55,6 +60,7 @@ declare -A DESCRIPTION=(
   [wool]="Plain weave of straight red and cream yarns (full NeuMIP model)"
   [wool_twisted]="Plain weave of three-ply twisted yarns: deep relief and parallax (full NeuMIP model)"
   [wool_twisted_nooffset]="Twisted-yarn weave without the neural offset (the paper's baseline neural MBTF)"
+  [cobbles]="Rounded cobblestones in sandy mortar joints: 5x5 stones per period (periodic Voronoi cells), five stone colours, 256² heightfield, made by scripts/make_heightfield_source.py --seed 3"
   [wool_twisted_h16]="wool_twisted with 16-wide networks (report size variant)"
   [wool_twisted_h48]="wool_twisted with 48-wide networks (report size variant)"
   [wool_twisted_c4]="wool_twisted with 4 latent channels (report size variant)"
@@ -63,13 +69,13 @@ declare -A DESCRIPTION=(
   [wool_twisted_wide]="wool_twisted trained on directions down to 8 degrees above the horizon (report variant)")
 
 names=("$@")
-[ ${#names[@]} -gt 0 ] || names=(cliff specular wool wool_twisted wool_twisted_nooffset)
+[ ${#names[@]} -gt 0 ] || names=(cliff specular wool wool_twisted wool_twisted_nooffset cobbles)
 [ "${names[*]}" != variants ] || names=("${VARIANTS[@]}")
 mkdir -p docs/training "$BUILD/checkpoints" materials/variants out
 train_one() {  # NAME
   local name=$1 out="${OUTDIR[$1]:-materials}/$1.neumip"
   local cmd=("$TRAIN" "datasets/${DATASET[$name]}" --out "$out" --name "$name"
-       --description "${DESCRIPTION[$name]}" $COMMON --channels "${CHANNELS[$name]:-7}" --max-minutes "${MINUTES[$name]}" ${EXTRA[$name]}
+       --description "${DESCRIPTION[$name]}" $COMMON --hidden "${WIDTH[$name]:-$HIDDEN}" --channels "${CHANNELS[$name]:-7}" --max-minutes "${MINUTES[$name]}" ${EXTRA[$name]}
        --log "docs/training/$name.csv" --checkpoint "$BUILD/checkpoints/$name.ckpt")
   echo "+ ${cmd[*]}"
   "${cmd[@]}"
