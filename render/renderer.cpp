@@ -94,6 +94,9 @@ void Renderer::resizeTarget(int width, int height) {
         return t;
     };
     color_ = floatTarget();
+    // present() scales the image to the window: bilinear, so that a frame rendered at a reduced
+    // size while the user drags (neumip-view) is not blocky. Readback and the tests read texels.
+    color_.setSampling(GL_LINEAR, GL_LINEAR, GL_CLAMP_TO_EDGE);
     depth_ = gl::Renderbuffer(gl, GL_DEPTH_COMPONENT24, width, height);
     framebuffer_ = gl::Framebuffer(gl);
     framebuffer_.attachColor(color_);
