@@ -12,6 +12,8 @@
 #   log      the log-space loss (--loss log) instead of the old one (l1; specular mse+l1)
 #   cos      the cosine factored out of the decoder (--cosine-factored)
 #   half     the half vector as a third decoder input (--decoder-inputs wi wo half)
+#   pyr      the authors' blur curriculum on every pyramid level (--pyramid-curriculum)
+#   lr10 ... the latents' learning rate 10x (or N x) the networks' (--latent-lr-scale N)
 #   c12, h16 ...  other latent channels / network widths
 # Results: out/ab/MATERIAL_ARM.neumip (material, training log .csv beside it).
 # Environment: BUILD (default build-train).
@@ -37,6 +39,8 @@ run_arm() {  # MATERIAL ARM
             log) loss=log ;;
             cos) extra+=(--cosine-factored) ;;
             half) extra+=(--decoder-inputs wi wo half) ;;
+            pyr) extra+=(--pyramid-curriculum) ;;
+            lr[0-9]*) extra+=(--latent-lr-scale "${option#lr}") ;;
             c[0-9]*) extra+=(--channels "${option#c}") ;;
             h[0-9]*) extra+=(--hidden "${option#h}") ;;
             *) echo "unknown recipe option $option" >&2; return 2 ;;
