@@ -66,8 +66,8 @@ std::string imageOf(Shot s) {
     return s.toJson("/").dump();
 }
 
-// `want` drawn with the program of `drawn`: the fields that select the program (those that
-// drawFrame's error recovery restores) are taken from the last drawn shot.
+// `want` drawn with the program of `drawn`: the fields that select the program are taken from
+// the last drawn shot (also how drawFrame's error recovery undoes a switch that failed).
 Shot withProgramOf(Shot want, const Shot& drawn) {
     want.mesh = drawn.mesh, want.view = drawn.view, want.latentChannel = drawn.latentChannel;
     want.camera.type = drawn.camera.type, want.light.type = drawn.light.type;
@@ -458,11 +458,7 @@ bool Viewer::drawFrame(const Shot& shot) {
         std::fprintf(stderr, "neumip-view: %s\n", e.what());
         if (!drawn_) throw;  // nothing good to go back to
         // Keep the user's continuous settings, undo the switch that broke the draw.
-        const Shot& good = *drawn_;
-        Shot& s = state_.shot;
-        s.mesh = good.mesh, s.view = good.view, s.latentChannel = good.latentChannel;
-        s.camera.type = good.camera.type, s.light.type = good.light.type;
-        s.offset = good.offset, s.shadow = good.shadow, s.mode = good.mode;
+        state_.shot = withProgramOf(state_.shot, *drawn_);
         return false;
     }
 }

@@ -1,7 +1,6 @@
 // neumip-view --input-script under Xvfb: drag frames are drawn at the interactive scale and refined
 // once the input stops; a toggle's program compiles on the worker while the old image stays, and
 // its first draw on the main thread is reduced; the frame log and the summary come out.
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -13,25 +12,14 @@
 #include <gtest/gtest.h>
 
 #include "material/test_material.h"
+#include "xvfb_run.h"
 
 namespace fs = std::filesystem;
 using namespace neumip;
+using neumip::test::haveXvfb, neumip::test::readText, neumip::test::run, neumip::test::underXvfb;
 
 namespace {
 
-bool haveXvfb() { return std::system("command -v xvfb-run >/dev/null 2>&1 && command -v Xvfb >/dev/null 2>&1") == 0; }
-
-int run(const std::string& command, const fs::path& log) {
-    const int status = std::system((command + " >" + log.string() + " 2>&1").c_str());
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string readText(const fs::path& file) {
-    std::ifstream in(file);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 struct Row {
     std::string phase;
@@ -67,8 +55,8 @@ protected:
         if (!HasFailure() && !dir.empty()) fs::remove_all(dir);
     }
     std::string view(const std::string& args) const {
-        return "xvfb-run -a -s '-screen 0 1280x1024x24' " NEUMIP_VIEW_EXE " " + (dir / "test.neumip").string() +
-               " --width 320 --height 200 --no-vsync --interactive-scale 0.5 " + args;
+        return underXvfb(NEUMIP_VIEW_EXE " " + (dir / "test.neumip").string() +
+               " --width 320 --height 200 --no-vsync --interactive-scale 0.5 " + args);
     }
     fs::path dir;
 };

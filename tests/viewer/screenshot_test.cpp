@@ -1,6 +1,5 @@
 // neumip-view under Xvfb: it starts, renders a few frames, writes a scripted screenshot and exits
 // 0, and what it shows equals neumip-capture's image of the same scene.
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -16,9 +15,11 @@
 #include "imaging/metrics.h"
 #include "material/test_material.h"
 #include "../render/image_checks.h"
+#include "xvfb_run.h"
 
 namespace fs = std::filesystem;
 using namespace neumip;
+using neumip::test::haveXvfb, neumip::test::readText, neumip::test::run, neumip::test::underXvfb;
 
 namespace {
 
@@ -29,25 +30,7 @@ namespace {
 // most one code value; anything more is a real difference (the golden tolerance).
 constexpr double kOneCodeValue = 1.0 / 255.0 + 1e-6;
 
-bool haveXvfb() { return std::system("command -v xvfb-run >/dev/null 2>&1 && command -v Xvfb >/dev/null 2>&1") == 0; }
 
-int run(const std::string& command, const fs::path& log) {
-    const int status = std::system((command + " >" + log.string() + " 2>&1").c_str());
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string readText(const fs::path& file) {
-    std::ifstream in(file);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-// xvfb-run -a picks a free display number, so tests may run in parallel. 24-bit depth: GLX
-// needs a true-colour visual (xvfb-run's default is the same, stated to be independent of it).
-std::string underXvfb(const std::string& command) {
-    return "xvfb-run -a -s '-screen 0 1280x1024x24' " + command;
-}
 
 class ViewerScreenshot : public ::testing::Test {
 protected:
