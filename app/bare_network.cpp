@@ -12,58 +12,36 @@
 namespace neumip {
 namespace {
 
-std::vector<std::string> latentNames(const char* array, int channels) {
-    std::vector<std::string> names;
-    for (int c = 0; c < channels; ++c) names.push_back(fmt::format("{}[{}].{}", array, c / 4, "xyzw"[c % 4]));
-    return names;
-}
-
-std::string fetches(const char* sampler, const char* array, int textures) {
-    std::string code = fmt::format("    vec4 {}[{}];\n", array, textures);
-    for (int k = 0; k < textures; ++k) code += fmt::format("    {}[{}] = textureLod({}{}, uv, uLevel);\n", array, k, sampler, k);
-    return code;
-}
-
-std::string samplers(const char* prefix, int textures) {
-    std::string code;
-    for (int k = 0; k < textures; ++k) code += fmt::format("uniform sampler2D {}{};\n", prefix, k);
-    return code;
-}
-
 // wi comes from a uniform and wo varies over the image, so that nothing folds at compile time.
 std::string fragmentSource(const Material& m, BareProbe probe) {
     const int textures = layout::rgbaTextures(m.pyramid.channels);
     std::string f = "#version 330 core\nuniform vec3 uWi;\nuniform float uLevel;\nin vec2 vScreen;\nout vec4 fragColor;\n";
-    f += samplers("uPyramid", textures);
+    f += guardsGlsl();  // halfVector, for a decoder that reads it
+    f += textureSetGlsl("uPyramid", textures, "samplePyramid", std::to_string(textures));
     std::string body = "    vec2 uv = 4.0 * vScreen;\n"
                        "    vec3 wo = normalize(vec3(vScreen - 0.5, 1.0));\n";
     if (probe == BareProbe::AllDiscarded) body += "    if (gl_FragCoord.x >= 0.0) discard;\n";
     if (m.offset) {
         const int offsetTextures = layout::rgbaTextures(m.offset->texture.channels);
-        f += samplers("uOffset", offsetTextures);
-        std::vector<std::string> in = latentNames("t", m.offset->texture.channels);
+        f += textureSetGlsl("uOffset", offsetTextures, "sampleOffsetTexture", std::to_string(offsetTextures));
+        std::vector<std::string> in = latentInputs("t", m.offset->texture.channels);
         in.push_back("wo.x");
         in.push_back("wo.y");
-        f += generateNetwork(m.offset->network, "float offsetNetwork(vec4 t[" + std::to_string(offsetTextures) + "], vec3 wo)",
-                             in, {"float r ="}, "    return r;\n");
-        body += fetches("uOffset", "t", offsetTextures);
+        f += generateNetwork(m.offset->network, fmt::format("float offsetNetwork(vec4 t[{}], vec3 wo)", offsetTextures), in,
+                             {"float r ="}, "    return r;\n");
+        body += fmt::format("    vec4 t[{}];\n    sampleOffsetTexture(uv, uLevel, t);\n", offsetTextures);
         const char* shift = "uv += offsetNetwork(t, wo) * wo.xy / max(wo.z, 0.6);";
         body += probe == BareProbe::OffsetUnderUntakenBranch ? fmt::format("    if (gl_FragCoord.x < 0.0) {}\n", shift)
                                                              : fmt::format("    {}\n", shift);
     }
-    std::vector<std::string> in;
-    for (DirectionInput d : m.decoderLayout.directions) {
-        const std::string w = d == DirectionInput::Wi ? "wi" : d == DirectionInput::Wo ? "wo" : "normalize(wi + wo)";
-        in.push_back(w + ".x");
-        in.push_back(w + ".y");
-    }
-    for (const std::string& name : latentNames("v", m.pyramid.channels)) in.push_back(name);
+    std::vector<std::string> in = directionInputs(m.decoderLayout);
+    for (const std::string& name : latentInputs("v", m.pyramid.channels)) in.push_back(name);
     std::vector<std::string> outputs;
     for (int k = 0; k < m.decoder.outputs(); ++k) outputs.push_back(fmt::format("y[{}] =", k));
     f += generateNetwork(m.decoder,
                          fmt::format("void decoderNetwork(vec3 wi, vec3 wo, vec4 v[{}], out float y[{}])", textures, m.decoder.outputs()),
                          in, outputs);
-    body += fetches("uPyramid", "v", textures);
+    body += fmt::format("    vec4 v[{}];\n    samplePyramid(uv, uLevel, v);\n", textures);
     body += fmt::format("    float y[{}];\n    decoderNetwork(uWi, wo, v, y);\n", m.decoder.outputs());
     body += "    fragColor = vec4(y[0], y[1], y[2], 1.0);\n";
     return f + "void main() {\n" + body + "}\n";

@@ -46,14 +46,6 @@ std::string generateNetwork(const Mlp& mlp, const std::string& signature, const 
 
 namespace {
 
-std::vector<std::string> latentInputs(const std::string& array, int channels) {
-    std::vector<std::string> names;
-    for (int c = 0; c < channels; ++c)
-        names.push_back(fmt::format("{}[{}].{}", array, c / layout::kChannelsPerTexture,
-                                    "xyzw"[c % layout::kChannelsPerTexture]));
-    return names;
-}
-
 // The model's constants (material/layout.h) as GLSL, before guards.glsl, which uses them; the
 // YUV -> RGB product is spelled out term by term, leaving out zero coefficients.
 std::string modelConstantsGlsl() {
@@ -72,6 +64,16 @@ std::string modelConstantsGlsl() {
         rows += (k ? ", " : "") + sum;
     }
     return code + fmt::format("vec3 yuvToRgb(float Y, float U, float V) {{ return vec3({}); }}\n", rows);
+}
+
+}  // namespace
+
+std::vector<std::string> latentInputs(const std::string& array, int channels) {
+    std::vector<std::string> names;
+    for (int c = 0; c < channels; ++c)
+        names.push_back(fmt::format("{}[{}].{}", array, c / layout::kChannelsPerTexture,
+                                    "xyzw"[c % layout::kChannelsPerTexture]));
+    return names;
 }
 
 std::string guardsGlsl() { return modelConstantsGlsl() + glsl::guards; }
@@ -96,6 +98,8 @@ std::string textureSetGlsl(const std::string& prefix, int textures, const std::s
     for (int k = 0; k < textures; ++k) code += fmt::format("    v[{}] = textureLod({}{}, uv, level);\n", k, prefix, k);
     return code + "}\n";
 }
+
+namespace {
 
 std::string vec3Literal(glm::vec3 v) {
     return fmt::format("vec3({}, {}, {})", glslFloat(v.x), glslFloat(v.y), glslFloat(v.z));
