@@ -105,6 +105,9 @@ int main(int argc, char** argv) {
                 noOffset.offset = false;
                 floor.view = ShotView::Constant;
                 variants.push_back({fmt::format("{} {}² full", mesh, size), full, {.foldSceneConstants = true}});
+                if (full.mesh == "plane")  // the plane is shaded forward; the same image in two passes, for the ratio
+                    variants.push_back({fmt::format("{} {}² full, two passes", mesh, size), full,
+                                        {.foldSceneConstants = true, .forwardPlane = false}});
                 if (compareGeneral) variants.push_back({fmt::format("{} {}² full, general shader", mesh, size), full, {.specialise = false}});
                 if (material.offset)
                     variants.push_back({fmt::format("{} {}² no offset", mesh, size), noOffset, {.foldSceneConstants = true}});

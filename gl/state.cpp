@@ -6,7 +6,13 @@ void applyDrawState(const Api& gl, const DrawState& s) {
     gl.BindFramebuffer(GL_FRAMEBUFFER, s.framebuffer);
     gl.Viewport(0, 0, s.viewportWidth, s.viewportHeight);
     gl.Disable(GL_BLEND);
-    gl.Disable(GL_CULL_FACE);
+    if (s.cullBackFaces) {
+        gl.Enable(GL_CULL_FACE);
+        gl.CullFace(GL_BACK);
+        gl.FrontFace(GL_CCW);
+    } else {
+        gl.Disable(GL_CULL_FACE);
+    }
     gl.Disable(GL_SCISSOR_TEST);
     gl.Disable(GL_FRAMEBUFFER_SRGB);
     if (s.depthTest) {

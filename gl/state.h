@@ -14,13 +14,14 @@ struct DrawState {
     bool depthTest = true;
     GLenum depthFunc = GL_LESS;
     bool depthWrite = true;
+    bool cullBackFaces = false;  // clockwise triangles (counter-clockwise ones are front faces)
     bool clearColor = true;
     bool clearDepth = true;
     float clearValue[4] = {0, 0, 0, 0};
 };
 
-// Applies the whole DrawState (and clears what it asks); blending, culling, scissor and sRGB
-// conversion are always off in this renderer.
+// Applies the whole DrawState (and clears what it asks); blending, scissor and sRGB conversion
+// are always off in this renderer.
 void applyDrawState(const Api& gl, const DrawState& state);
 
 // Binds `textures` to units 0, 1, ... in order.

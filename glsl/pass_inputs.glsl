@@ -1,16 +1,21 @@
 // What the material pass knows at a pixel: uv, footprint level, ωi and ωo in the local frame and
 // the light's irradiance scale. Flat shots take them from the generated constants; mesh shots
-// from the surface pass (surface.frag), one texel per pixel, so each pixel is shaded once however
-// small its triangles.
+// drawn in two passes from the surface pass (surface.frag), one texel per pixel, so each pixel is
+// shaded once however small its triangles; a forward pass (FORWARD: the plane, whose two
+// triangles waste no lanes) from surface_point.glsl, in the mesh draw itself.
 #if !FLAT
-uniform sampler2D uSurfaceUv;          // uv, level, irradiance scale (0: faces away)
-uniform sampler2D uSurfaceDirections;  // ωi.xy, ωo.xy in the local frame
-
-// z of a unit direction above the surface from its xy. Only the offset module reads ωo.z, through
-// max(ωo.z, min_cos): where the square root is ill-conditioned (z near 0) the clamp takes over.
+// z of a unit direction above the surface from its xy. Only the offset module and the factored
+// cosine read it; where the square root is ill-conditioned (z near 0) the clamp max(ωo.z,
+// min_cos) takes over for the offset, and the cosine goes to 0 continuously.
 float upperZ(vec2 xy) { return sqrt(max(1.0 - dot(xy, xy), 0.0)); }
 #endif
+#if !FLAT && !FORWARD
+uniform sampler2D uSurfaceUv;          // uv, level, irradiance scale (0: faces away)
+uniform sampler2D uSurfaceDirections;  // ωi.xy, ωo.xy in the local frame
+#endif
+#if FLAT
 uniform float uLightIntensity;
+#endif
 
 struct PassInputs {
     vec2 uv;
@@ -28,12 +33,21 @@ PassInputs passInputs() {
     p.wo = FLAT_WO;
     p.irradianceScale = uLightIntensity;
 #else
+#if FORWARD
+    SurfacePoint s = surfacePoint();
+    p.uv = s.uv;
+    p.level = s.level;
+    p.irradianceScale = s.irradianceScale;
+    // Only the xy of the directions, like the two-pass path, so both give the same bits.
+    vec4 directions = vec4(s.wi.xy, s.wo.xy);
+#else
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     vec4 surface = texelFetch(uSurfaceUv, pixel, 0);
     p.uv = surface.xy;
     p.level = surface.z;
     p.irradianceScale = surface.w;
     vec4 directions = texelFetch(uSurfaceDirections, pixel, 0);
+#endif
 #ifdef CONST_WI
     p.wi = CONST_WI;
 #else

@@ -45,6 +45,7 @@ Mesh makeSphere(int segments, int rings) {
             else if (r == rings - 1) m.indices.insert(m.indices.end(), {a, b, c});  // fan around the north pole
             else m.indices.insert(m.indices.end(), {a, b, d, a, d, c});
         }
+    m.convexRadius = 1.0f;  // the vertices lie on the unit sphere; the faces, inside it
     return m;
 }
 

@@ -18,6 +18,10 @@ struct Vertex {
 struct Mesh {
     std::vector<Vertex> vertices;
     std::vector<uint32_t> indices;  // triangles
+    // > 0: the mesh is closed and convex, its faces counter-clockwise seen from outside, and it
+    // lies within this radius of the origin. A camera whose near plane leaves that ball whole
+    // then sees every back face behind a front face, so a draw may cull them. 0: not known.
+    float convexRadius = 0.0f;
 };
 
 // [-1,1]² in the XZ plane, normal +y, u along +x, v along -z: uv (0,0) at (-1, 0, 1).

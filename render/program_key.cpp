@@ -81,6 +81,7 @@ ProgramKey programKey(const MaterialIdentity& material, const Shot& shot, const 
     k.material = material;
     k.specialise = options.specialise;
     k.flat = shot.mode == ShotMode::Flat;
+    k.forward = shadesForward(shot, options);
     k.orthographic = shot.camera.type == Camera::Type::Orthographic;
     k.pointLight = shot.light.type == Light::Type::Point;
     k.view = shot.view;

@@ -37,6 +37,7 @@ struct ProgramKey {
     MaterialIdentity material;
     bool specialise = true;
     bool flat = false;
+    bool forward = false;  // one pass over the mesh (shadesForward) instead of two
     bool orthographic = false;
     bool pointLight = false;
     ShotView view = ShotView::Radiance;

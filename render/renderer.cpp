@@ -16,6 +16,7 @@ struct Renderer::MeshBuffers {
     gl::Buffer indices;
     gl::VertexArray vao;
     GLsizei count = 0;
+    float convexRadius = 0.0f;  // Mesh::convexRadius
     explicit MeshBuffers(const gl::Api& gl) : vertices(gl), indices(gl), vao(gl) {}
 };
 
@@ -81,6 +82,7 @@ Renderer::MeshBuffers& Renderer::mesh(const std::string& name) {
     buffers->vao.attribute(3, buffers->vertices, 2, sizeof(Vertex), offsetof(Vertex, uv));
     buffers->vao.elements(buffers->indices);
     buffers->count = GLsizei(m.indices.size());
+    buffers->convexRadius = m.convexRadius;
     return *meshes_.emplace(name, std::move(buffers)).first->second;
 }
 
@@ -117,14 +119,8 @@ void Renderer::resizeTarget(int width, int height) {
 
 void Renderer::prepare(const Shot& shot, const ShaderOptions& options) { programs(shot, options); }
 
-void Renderer::drawSurfacePass(const Shot& shot, const gl::Program& p) {
+void Renderer::setSurfaceUniforms(const Shot& shot, const gl::Program& p) {
     const gl::Api& gl = api();
-    gl::DrawState state;
-    state.framebuffer = surfaceFramebuffer_.id();
-    state.viewportWidth = width_;
-    state.viewportHeight = height_;
-    gl::applyDrawState(gl, state);
-    gl.UseProgram(p.id());
     const glm::mat4 viewProjection = shot.camera.projection(float(width_) / float(height_)) * shot.camera.view();
     const glm::vec3 forward = glm::normalize(shot.camera.target - shot.camera.position);
     const glm::vec3 light = shot.light.type == Light::Type::Point ? shot.light.position : shot.light.direction;
@@ -138,23 +134,55 @@ void Renderer::drawSurfacePass(const Shot& shot, const gl::Program& p) {
     gl.Uniform3fv(p.uniform("uCameraForward"), 1, glm::value_ptr(forward));
     gl.Uniform3fv(p.uniform("uLight"), 1, glm::value_ptr(light));
     gl.Uniform1f(p.uniform("uLightIntensity"), shot.light.intensity);
-    MeshBuffers& m = mesh(shot.mesh);
-    gl.BindVertexArray(m.vao.id());
-    gl.DrawElements(GL_TRIANGLES, m.count, GL_UNSIGNED_INT, nullptr);
 }
 
-void Renderer::drawMaterialPass(const Shot& shot, const gl::Program& p) {
+// A closed convex mesh whose ball lies whole beyond the near plane shows only front faces (every
+// view ray enters through one before it could reach a back face): culling the back faces then
+// changes no pixel and saves rasterising and shading the hidden half of the sphere.
+bool Renderer::backFacesHidden(const Shot& shot) {
+    const MeshBuffers& m = mesh(shot.mesh);
+    if (m.convexRadius <= 0.0f) return false;
+    const glm::vec3 forward = glm::normalize(shot.camera.target - shot.camera.position);
+    return glm::dot(-shot.camera.position, forward) - m.convexRadius > shot.camera.nearPlane();
+}
+
+void Renderer::drawMesh(const Shot& shot) {
+    MeshBuffers& m = mesh(shot.mesh);
+    api().BindVertexArray(m.vao.id());
+    api().DrawElements(GL_TRIANGLES, m.count, GL_UNSIGNED_INT, nullptr);
+}
+
+void Renderer::drawSurfacePass(const Shot& shot, const gl::Program& p) {
+    gl::DrawState state;
+    state.framebuffer = surfaceFramebuffer_.id();
+    state.viewportWidth = width_;
+    state.viewportHeight = height_;
+    state.cullBackFaces = backFacesHidden(shot);
+    // The material pass shades only pixels this pass covered (depth < 1), where it wrote every
+    // target: the targets need no clear, only the depth.
+    state.clearColor = false;
+    gl::applyDrawState(api(), state);
+    api().UseProgram(p.id());
+    setSurfaceUniforms(shot, p);
+    drawMesh(shot);
+}
+
+void Renderer::drawMaterialPass(const Shot& shot, const gl::Program& p, bool forward) {
     const gl::Api& gl = api();
     const bool flat = shot.mode == ShotMode::Flat;
     gl::DrawState state;
     state.framebuffer = framebuffer_.id();
     state.viewportWidth = width_;
     state.viewportHeight = height_;
-    // Mesh shots: shade only where the surface pass left depth < 1 (the triangle is at depth 1).
-    state.depthTest = !flat;
-    state.depthFunc = GL_GREATER;
-    state.depthWrite = false;
-    state.clearDepth = false;
+    // Two-pass mesh shots: shade only where the surface pass left depth < 1 (the triangle is at
+    // depth 1). A forward pass depth-tests the mesh itself (the default state).
+    if (forward) state.cullBackFaces = backFacesHidden(shot);
+    if (!forward) {
+        state.depthTest = !flat;
+        state.depthFunc = GL_GREATER;
+        state.depthWrite = false;
+        state.clearDepth = false;
+    }
     state.clearValue[0] = shot.background.r;
     state.clearValue[1] = shot.background.g;
     state.clearValue[2] = shot.background.b;
@@ -169,7 +197,7 @@ void Renderer::drawMaterialPass(const Shot& shot, const gl::Program& p) {
     };
     for (size_t k = 0; k < pyramid_.textures.size(); ++k) bind(pyramid_.textures[k], fmt::format("uPyramid{}", k));
     for (size_t k = 0; k < offset_.textures.size(); ++k) bind(offset_.textures[k], fmt::format("uOffset{}", k));
-    if (!flat) {
+    if (!flat && !forward) {
         bind(surface_[0], "uSurfaceUv");
         bind(surface_[1], "uSurfaceDirections");
     }
@@ -177,6 +205,11 @@ void Renderer::drawMaterialPass(const Shot& shot, const gl::Program& p) {
     gl.Uniform1f(p.uniform("uLightIntensity"), shot.light.intensity);
     gl.Uniform1i(p.uniform("uOffsetEnabled"), shot.offset ? 1 : 0);
     gl.Uniform1i(p.uniform("uShadowEnabled"), shot.shadow ? 1 : 0);
+    if (forward) {
+        setSurfaceUniforms(shot, p);
+        drawMesh(shot);
+        return;
+    }
     gl.BindVertexArray(emptyVao_.id());
     gl.DrawArrays(GL_TRIANGLES, 0, 3);
 }
@@ -194,8 +227,8 @@ double Renderer::draw(const Shot& shot, const ShaderOptions& options) {
     const Programs& p = programs(shot, options);
     const auto start = std::chrono::steady_clock::now();
     resizeTarget(width, height);
-    if (!flat) drawSurfacePass(shot, p.surface);
-    drawMaterialPass(shot, p.material);
+    if (p.surface) drawSurfacePass(shot, p.surface);
+    drawMaterialPass(shot, p.material, shadesForward(shot, options));
     api().BindVertexArray(0);
     api().Finish();
     last_.drawMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

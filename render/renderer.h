@@ -66,15 +66,20 @@ private:
     struct MeshBuffers;
     struct Programs {
         gl::Program material;  // the material pass
-        gl::Program surface;   // mesh shots: the surface pass (empty for flat shots)
+        gl::Program surface;   // two-pass mesh shots: the surface pass (empty for flat and forward shots)
     };
     // The cached programs of the shot; on a miss generates their sources and compiles them.
     const Programs& programs(const Shot& shot, const ShaderOptions& options);
     // Mesh shots draw in two passes: the surface pass rasterises the mesh into two float
     // targets (uv + level + irradiance, ωi.xy + ωo.xy); the material pass runs the networks once per
     // covered pixel on a full-screen triangle. Tiny triangles then cost no repeated shading.
+    // The plane is shaded forward instead (shadesForward): the material pass draws the mesh.
     void drawSurfacePass(const Shot& shot, const gl::Program& program);
-    void drawMaterialPass(const Shot& shot, const gl::Program& program);
+    void drawMaterialPass(const Shot& shot, const gl::Program& program, bool forward);
+    // The camera, uv mapping and light uniforms of the mesh stages, and the mesh's draw call.
+    void setSurfaceUniforms(const Shot& shot, const gl::Program& program);
+    void drawMesh(const Shot& shot);
+    bool backFacesHidden(const Shot& shot);
     MeshBuffers& mesh(const std::string& name);
     int flatResolution() const;
     void resizeTarget(int width, int height);

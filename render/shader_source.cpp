@@ -9,6 +9,10 @@
 
 namespace neumip {
 
+bool shadesForward(const Shot& shot, const ShaderOptions& options) {
+    return options.forwardPlane && shot.mode != ShotMode::Flat && shot.mesh == "plane";
+}
+
 std::string glslFloat(float value) {
     std::string s = fmt::format("{:.9g}", value);
     if (s.find_first_of(".e") == std::string::npos) s += ".0";
@@ -134,6 +138,7 @@ std::string sceneHeader(int resolution, int levels, float baseRadius, const Shot
     // The plane's frame is the same everywhere (docs/conventions.md): x = +X, y = -Z, z = +Y.
     const bool fold = options.specialise && options.foldSceneConstants && !flat && shot.mesh == "plane";
     define("PLANE_FRAME", fold ? "1" : "0");
+    define("FORWARD", shadesForward(shot, options) ? "1" : "0");
     if (fold && shot.light.type == Light::Type::Directional) {
         const glm::vec3 d = glm::normalize(shot.light.direction);
         define("CONST_WI", vec3Literal({d.x, -d.z, d.y}));
@@ -150,12 +155,24 @@ std::string sceneHeader(int resolution, int levels, float baseRadius, const Shot
     return h;
 }
 
-// The full-screen vertex stage of the material pass and, for mesh shots, the surface pass.
-void addPassStages(ShaderSources& s, const std::string& header, const Shot& shot) {
-    s.vertex = "#version 330 core\n" + std::string(glsl::fullscreen_vert);
+// What a mesh shot's material pass reads the surface from: nothing for flat shots; a forward
+// pass computes the surface point itself (surface_point.glsl), a two-pass one reads the targets.
+std::string surfaceGlsl(const Shot& shot, const ShaderOptions& options) {
+    return shadesForward(shot, options) ? glsl::surface_point : "";
+}
+
+// The vertex stage of the material pass (the mesh for a forward pass, else a full-screen
+// triangle) and, for mesh shots drawn in two passes, the surface pass.
+void addPassStages(ShaderSources& s, const std::string& header, const Shot& shot, const ShaderOptions& options) {
+    const std::string version = "#version 330 core\n";
+    if (shadesForward(shot, options)) {
+        s.vertex = version + glsl::mesh_vert;
+        return;
+    }
+    s.vertex = version + glsl::fullscreen_vert;
     if (shot.mode == ShotMode::Flat) return;
-    s.surfaceVertex = "#version 330 core\n" + std::string(glsl::mesh_vert);
-    s.surfaceFragment = header + guardsGlsl() + glsl::frame + glsl::pyramid + glsl::surface_frag;
+    s.surfaceVertex = version + glsl::mesh_vert;
+    s.surfaceFragment = header + guardsGlsl() + glsl::frame + glsl::pyramid + glsl::surface_point + glsl::surface_frag;
 }
 
 }  // namespace
@@ -198,12 +215,13 @@ ShaderSources generateShaders(const Material& m, const Shot& shot, const ShaderO
     f += generateNetwork(m.decoder, "void decoderNetwork(vec3 wi, vec3 wo, vec4 v[LATENT_TEXTURES], out float y[HEAD_OUTPUTS])",
                          in, outputs);
     f += glsl::decoder;
+    f += surfaceGlsl(shot, options);
     f += glsl::pass_inputs;
     f += glsl::neumip_frag;
 
     ShaderSources s;
     s.fragment = std::move(f);
-    addPassStages(s, h, shot);
+    addPassStages(s, h, shot, options);
     return s;
 }
 
@@ -215,8 +233,8 @@ ShaderSources generateClassicShaders(const ClassicMaterial& m, const Shot& shot,
     ShaderSources s;
     s.fragment = h + guardsGlsl() + glsl::frame + glsl::pyramid +
                  textureSetGlsl("uPyramid", layout::rgbaTextures(m.maps.channels), "samplePyramid", "LATENT_TEXTURES") + glsl::brdf +
-                 glsl::pass_inputs + glsl::classic_frag;
-    addPassStages(s, h, shot);
+                 surfaceGlsl(shot, options) + glsl::pass_inputs + glsl::classic_frag;
+    addPassStages(s, h, shot, options);
     return s;
 }
 

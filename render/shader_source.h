@@ -20,14 +20,24 @@ struct ShaderOptions {
     // of the first layers. The shader then changes with the light, so interactive use (the
     // viewer) leaves it off; captures, benchmarks and the report turn it on.
     bool foldSceneConstants = false;
+    // Shade the plane forward, in one pass (shadesForward); false: two passes like every other
+    // mesh. The images are the same bits either way (tests/render/passes_test.cpp).
+    bool forwardPlane = true;
 };
 
 struct ShaderSources {
-    std::string vertex;    // material pass: a full-screen triangle
+    std::string vertex;    // material pass: a full-screen triangle, or the mesh (forward)
     std::string fragment;  // material pass: offset, pyramid, decoder
-    std::string surfaceVertex;    // mesh shots only: the surface pass (frame, directions, level)
+    std::string surfaceVertex;    // mesh shots in two passes only: the surface pass (frame, directions, level)
     std::string surfaceFragment;
 };
+
+// Whether a shot is shaded forward, in one pass over the mesh, instead of a surface pass into
+// float targets and a full-screen material pass. The plane: its two triangles cover whole 4x4
+// blocks, so the one pass wastes no lanes and saves the targets' writes and reads
+// (docs/rendering.md). Meshes of small triangles (the sphere) keep two passes, which shade each
+// pixel once however small its triangles.
+bool shadesForward(const Shot& shot, const ShaderOptions& options);
 
 // GLSL for `shot` rendering `material`; the result depends only on what changes the code
 // (mode, mesh vs flat, light and camera type, view, enabled modules, weights), so it is also

@@ -15,13 +15,14 @@ using nlohmann::json;
 glm::mat4 Camera::view() const { return glm::lookAt(position, target, up); }
 
 glm::mat4 Camera::projection(float aspect) const {
-    // Near/far fitted around the target: the meshes are unit-sized, cameras a few units away.
-    const float distance = glm::length(target - position);
-    const float nearPlane = std::max(1e-3f, distance * 0.01f), farPlane = distance * 10.0f + 10.0f;
-    if (type == Type::Perspective) return glm::perspective(glm::radians(fovDeg), aspect, nearPlane, farPlane);
+    if (type == Type::Perspective) return glm::perspective(glm::radians(fovDeg), aspect, nearPlane(), farPlane());
     const float h = extent * 0.5f, w = h * aspect;
-    return glm::ortho(-w, w, -h, h, nearPlane, farPlane);
+    return glm::ortho(-w, w, -h, h, nearPlane(), farPlane());
 }
+
+// Near/far fitted around the target: the meshes are unit-sized, cameras a few units away.
+float Camera::nearPlane() const { return std::max(1e-3f, glm::length(target - position) * 0.01f); }
+float Camera::farPlane() const { return glm::length(target - position) * 10.0f + 10.0f; }
 
 namespace {
 

@@ -26,6 +26,8 @@ struct Camera {
 
     glm::mat4 view() const;
     glm::mat4 projection(float aspect) const;  // GL clip space, near/far fitted to the unit scene
+    float nearPlane() const;  // distance along the view direction (both camera types)
+    float farPlane() const;
 };
 
 struct Light {

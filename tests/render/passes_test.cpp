@@ -1,0 +1,114 @@
+// How the renderer draws a mesh must not change its picture. The plane is shaded forward, in one
+// pass over the mesh (render/shader_source.h, shadesForward); every other mesh in two, a surface
+// pass into float targets and a full-screen material pass. The sphere's back faces are culled
+// when no view ray can reach them (Renderer::backFacesHidden; the goldens hold the case where
+// they are hidden, unchanged to the bit).
+// Both compute the same surface point with the same operations (glsl/surface_point.glsl) and
+// the forward pass rebuilds ωi.z and ωo.z from xy like the two-pass one, so the images must be
+// the same bits, not merely close: any difference is a bug in one of the paths.
+#include <cstring>
+#include <filesystem>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "gl_fixture.h"
+#include "image_checks.h"
+#include "render/renderer.h"
+#include "material/test_material.h"
+#include "scene/scene.h"
+
+namespace neumip {
+namespace {
+
+namespace fs = std::filesystem;
+
+::testing::AssertionResult sameBits(const Image& a, const Image& b) {
+    if (a.width != b.width || a.height != b.height || a.channels != b.channels)
+        return ::testing::AssertionFailure() << "the images differ in size";
+    for (size_t k = 0; k < a.pixels.size(); ++k)
+        if (std::memcmp(&a.pixels[k], &b.pixels[k], sizeof(float)) != 0)
+            return ::testing::AssertionFailure() << "value " << k << " (pixel " << k / size_t(a.channels) << "): " << a.pixels[k]
+                                                 << " forward, " << b.pixels[k] << " in two passes";
+    return ::testing::AssertionSuccess();
+}
+
+// The golden scene's plane shots and variations of what the passes compute differently: the
+// light and camera types (folded to constants or not), the offset module, the views.
+std::vector<Shot> planeShots() {
+    std::vector<Shot> shots;
+    for (const Shot& golden : loadScene(fs::path(NEUMIP_SOURCE_DIR) / "tests/goldens/goldens.json")) {
+        if (golden.mode == ShotMode::Flat || golden.mesh != "plane") continue;
+        shots.push_back(golden);
+        Shot s = golden;
+        s.name += ", directional light, orthographic camera";
+        s.light.type = Light::Type::Directional;
+        s.light.direction = glm::normalize(glm::vec3(0.3f, 0.8f, -0.2f));
+        s.camera.type = Camera::Type::Orthographic;
+        shots.push_back(s);
+        s = golden;
+        s.name += ", no offset";
+        s.offset = false;
+        shots.push_back(s);
+        for (ShotView view : {ShotView::Level, ShotView::Offset, ShotView::Latent}) {
+            s = golden;
+            s.name += fmt::format(", view {}", int(view));
+            s.view = view;
+            shots.push_back(s);
+        }
+    }
+    return shots;
+}
+
+TEST(ForwardPass, PlaneImagesEqualTheTwoPassImagesBitForBit) {
+    const std::vector<Shot> shots = planeShots();
+    ASSERT_GE(shots.size(), 6u);
+    const Material m = loadMaterial(shots.front().material);
+    Renderer renderer(testing::osmesaContext());
+    renderer.setMaterial(m);
+    for (const Shot& shot : shots)
+        for (ShaderOptions options : {ShaderOptions{}, ShaderOptions{.foldSceneConstants = true}, ShaderOptions{.specialise = false}}) {
+            SCOPED_TRACE(fmt::format("{} (specialise {}, fold {})", shot.name, options.specialise, options.foldSceneConstants));
+            ASSERT_TRUE(shadesForward(shot, options));
+            renderer.draw(shot, options);
+            const Image forward = renderer.readback();
+            options.forwardPlane = false;
+            ASSERT_FALSE(shadesForward(shot, options));
+            renderer.draw(shot, options);
+            const Image twoPasses = renderer.readback();
+            EXPECT_TRUE(testing::showsContent(forward));  // two black images would be equal too
+            EXPECT_TRUE(sameBits(forward, twoPasses));
+        }
+}
+
+TEST(ForwardPass, OnlyThePlaneIsShadedForward) {
+    Shot shot;
+    shot.mesh = "plane";
+    EXPECT_TRUE(shadesForward(shot, {}));
+    EXPECT_FALSE(shadesForward(shot, {.forwardPlane = false}));
+    shot.mesh = "sphere";  // small triangles: two passes shade each pixel once
+    EXPECT_FALSE(shadesForward(shot, {}));
+    shot.mesh = "plane";
+    shot.mode = ShotMode::Flat;
+    EXPECT_FALSE(shadesForward(shot, {}));
+}
+
+// From inside the sphere every view ray meets a back face: none may be culled, so every pixel is
+// covered (alpha 1; culled faces would leave the background, alpha 0).
+TEST(BackFaceCulling, NotFromInsideTheSphere) {
+    const Material m = makeTestMaterial({.resolution = 32, .levels = 4});
+    Renderer renderer(testing::osmesaContext());
+    renderer.setMaterial(m);
+    Shot shot;
+    shot.mesh = "sphere";
+    shot.width = shot.height = 32;
+    shot.camera.position = {0.0f, 0.0f, -0.3f};
+    shot.camera.target = {0.0f, 0.0f, 1.0f};
+    renderer.draw(shot);
+    const Image image = renderer.readback();
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) ASSERT_EQ(image.at(x, y, 3), 1.0f) << "pixel " << x << ", " << y;
+}
+
+}  // namespace
+}  // namespace neumip
