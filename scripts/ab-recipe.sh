@@ -14,7 +14,7 @@
 #   half     the half vector as a third decoder input (--decoder-inputs wi wo half)
 #   pyr      the authors' blur curriculum on every pyramid level (--pyramid-curriculum)
 #   lr10 ... the latents' learning rate 10x (or N x) the networks' (--latent-lr-scale N)
-#   c12, h16 ...  other latent channels / network widths
+#   c12, h16, o12 ...  other latent channels / network widths / offset network width (--offset-hidden)
 # Results: out/ab/MATERIAL_ARM.neumip (material, training log .csv beside it).
 # Environment: BUILD (default build-train).
 set -euo pipefail
@@ -43,6 +43,7 @@ run_arm() {  # MATERIAL ARM
             lr[0-9]*) extra+=(--latent-lr-scale "${option#lr}") ;;
             c[0-9]*) extra+=(--channels "${option#c}") ;;
             h[0-9]*) extra+=(--hidden "${option#h}") ;;
+            o[0-9]*) extra+=(--offset-hidden "${option#o}") ;;
             *) echo "unknown recipe option $option" >&2; return 2 ;;
         esac
     done

@@ -132,7 +132,7 @@ NeuMipModel::NeuMipModel(const ModelOptions& options, uint64_t seed, double init
         options_.offsetLevels = std::clamp(options.offsetLevels, 1, options.levels);
         offsetTexture_ = register_parameter("offset_texture", torch::zeros({int64_t(R) * R, options.offsetChannels}));
         offsetNetwork_ = register_module(
-            "offset_network", mlp(options.offsetChannels + layout::kOffsetDirectionValues, options.hidden,
+            "offset_network", mlp(options.offsetChannels + layout::kOffsetDirectionValues, options.offsetWidth(),
                                   options.layers, layout::kOffsetOutputs));
     }
     decoder_ = register_module("decoder", mlp(options.decoderLayout.inputs(options.channels), options.hidden,
