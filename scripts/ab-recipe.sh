@@ -15,6 +15,7 @@
 #   pyr      the authors' blur curriculum on every pyramid level (--pyramid-curriculum)
 #   lr10 ... the latents' learning rate 10x (or N x) the networks' (--latent-lr-scale N)
 #   c12, h16, o12 ...  other latent channels / network widths / offset network width (--offset-hidden)
+#   d1, d2 ...  level sampling: P(level s) ~ 2^(-N s) (--level-decay N) instead of uniform
 # Results: out/ab/MATERIAL_ARM.neumip (material, training log .csv beside it).
 # Environment: BUILD (default build-train).
 set -euo pipefail
@@ -44,6 +45,7 @@ run_arm() {  # MATERIAL ARM
             c[0-9]*) extra+=(--channels "${option#c}") ;;
             h[0-9]*) extra+=(--hidden "${option#h}") ;;
             o[0-9]*) extra+=(--offset-hidden "${option#o}") ;;
+            d[0-9]*) extra+=(--level-decay "${option#d}") ;;
             *) echo "unknown recipe option $option" >&2; return 2 ;;
         esac
     done

@@ -9,7 +9,8 @@
 # (default 1: measured faster than 2 on this machine, docs/training.md), PARALLEL=1 (train all
 # at once, one thread each, each with its log in out/train-NAME.log: on a 2-core machine every
 # run then gets the same share, and the budgets are training-time budgets), HIDDEN (network
-# width, default 20; specular 25), RECIPE (default "--loss log --cosine-factored --pyramid-curriculum"), MINUTES_ALL (one budget
+# width, default 20; specular 25), OFFSET_HIDDEN (the offset network's width, default 16;
+# specular 25), RECIPE (default "--loss log --cosine-factored --pyramid-curriculum"), MINUTES_ALL (one budget
 # for all).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -24,6 +25,9 @@ TRAIN="$BUILD/train/neumip-train"
 # width"): within 0.1 dB of width 25 at level 0 on cliff, wool and wool_twisted, for 67 % of the
 # multiply-adds; specular keeps 25 (width 16 lost 0.73 dB there).
 HIDDEN=${HIDDEN:-20}
+# The offset network is 16 wide (docs/training.md, "Offset network width"): within 0.3 dB of 20
+# at levels 0-3 on wool_twisted and cliff, for 67 % of its multiply-adds.
+OFFSET_HIDDEN=${OFFSET_HIDDEN:-16}
 COMMON="--resolution 256 --base-radius 0.5 --levels 8 --seed 1 --threads $THREADS"
 COMMON+=" --iterations 1000000 --batch 16384 --lr 3e-3 --final-lr 3e-4"
 RECIPE=${RECIPE:---loss log --cosine-factored --pyramid-curriculum}
@@ -35,6 +39,7 @@ declare -A DATASET=([cliff]=cliff_q [specular]=specular_q [wool]=wool_q [wool_tw
 declare -A EXTRA=([cliff]="$RECIPE" [specular]="--loss mse+l1 --cosine-factored" [wool]="$RECIPE"
                   [wool_twisted]="$RECIPE" [wool_twisted_nooffset]="$RECIPE --no-offset" [cobbles]="$RECIPE")
 declare -A WIDTH=([specular]=25)
+declare -A OFFSET_WIDTH=([specular]=25)
 # Training-time budget in minutes (MINUTES overrides all).
 declare -A MINUTES=([cliff]=20 [specular]=20 [wool]=20 [wool_twisted]=20 [wool_twisted_nooffset]=20 [cobbles]=20)
 if [ -n "${MINUTES_ALL:-}" ]; then for k in "${!MINUTES[@]}"; do MINUTES[$k]=$MINUTES_ALL; done; fi
@@ -76,7 +81,7 @@ mkdir -p docs/training "$BUILD/checkpoints" materials/variants out
 train_one() {  # NAME
   local name=$1 out="${OUTDIR[$1]:-materials}/$1.neumip"
   local cmd=("$TRAIN" "datasets/${DATASET[$name]}" --out "$out" --name "$name"
-       --description "${DESCRIPTION[$name]}" $COMMON --hidden "${WIDTH[$name]:-$HIDDEN}" --channels "${CHANNELS[$name]:-7}" --max-minutes "${MINUTES[$name]}" ${EXTRA[$name]}
+       --description "${DESCRIPTION[$name]}" $COMMON --hidden "${WIDTH[$name]:-$HIDDEN}" --offset-hidden "${OFFSET_WIDTH[$name]:-${WIDTH[$name]:-$OFFSET_HIDDEN}}" --channels "${CHANNELS[$name]:-7}" --max-minutes "${MINUTES[$name]}" ${EXTRA[$name]}
        --log "docs/training/$name.csv" --checkpoint "$BUILD/checkpoints/$name.ckpt")
   echo "+ ${cmd[*]}"
   "${cmd[@]}"
