@@ -1,7 +1,9 @@
 #pragma once
 // Training queries and their targets, drawn from the level targets of a dataset.
+#include <cmath>
 #include <cstdint>
 #include <random>
+#include <vector>
 
 #include <torch/torch.h>
 
@@ -48,27 +50,58 @@ struct Batch {
     }
 };
 
-// The batch of step `step`: pair, level (uniform over all L), pixel, from a stream seeded by
+// The level of a training sample from 16 random bits: P(s) proportional to 2^(-decay s) over
+// the L levels. decay 0 is uniform (and draws exactly as before the option existed); decay 2
+// weighs each level by its texel count, like training on whole query buffers of R/2^s pixels.
+class LevelSampler {
+public:
+    LevelSampler(int levels, double decay) : levels_(levels), decay_(decay) {
+        double total = 0.0;
+        for (int s = 0; s < levels; ++s) total += std::exp2(-decay * s);
+        double sum = 0.0;
+        for (int s = 0; s + 1 < levels; ++s) {
+            sum += std::exp2(-decay * s) / total;
+            cdf_.push_back(uint32_t(std::lround(sum * 65536.0)));
+        }
+    }
+    int operator()(uint64_t bits) const {
+        const uint32_t u = uint32_t(bits & 0xffff);
+        if (decay_ == 0.0) return int(u % uint32_t(levels_));
+        int s = 0;
+        while (s < int(cdf_.size()) && u >= cdf_[size_t(s)]) ++s;
+        return s;
+    }
+    double probability(int s) const {  // of level s
+        const double lo = s == 0 ? 0.0 : cdf_[size_t(s - 1)], hi = s + 1 < levels_ ? cdf_[size_t(s)] : 65536.0;
+        return decay_ == 0.0 ? 1.0 / levels_ : (hi - lo) / 65536.0;
+    }
+
+private:
+    int levels_;
+    double decay_;
+    std::vector<uint32_t> cdf_;  // of the first L - 1 levels, in 1/65536
+};
+
+// The batch of step `step`: pair, level (LevelSampler), pixel, from a stream seeded by
 // (seed, step), so a resumed run draws what the uninterrupted one would have.
-inline void drawBatch(Batch& batch, const LevelTargets& t, uint64_t seed, int64_t step) {
+inline void drawBatch(Batch& batch, const LevelTargets& t, uint64_t seed, int64_t step, const LevelSampler& levels) {
     std::mt19937_64 rng(splitmix64(seed ^ splitmix64(uint64_t(step))));
-    const int P = t.pairCount(), L = t.levels, R = t.resolution;
+    const int P = t.pairCount(), R = t.resolution;
     for (int64_t b = 0; b < batch.size(); ++b) {
         const uint64_t x = rng();
         const int pair = int((x >> 32) % uint64_t(P));
-        const int level = int((x & 0xffff) % uint64_t(L));
+        const int level = levels(x);
         const uint64_t y = rng();
         batch.set(b, int((y >> 32) % uint64_t(R)), int((y & 0xffffffff) % uint64_t(R)), level, t, pair);
     }
 }
 
-// The same for a query dataset: level uniform over all L, then a sample of that level.
-inline void drawQueryBatch(Batch& batch, const LevelQueries& queries, uint64_t seed, int64_t step) {
+// The same for a query dataset: a level (LevelSampler), then a sample of that level.
+inline void drawQueryBatch(Batch& batch, const LevelQueries& queries, uint64_t seed, int64_t step, const LevelSampler& levels) {
     std::mt19937_64 rng(splitmix64(seed ^ splitmix64(uint64_t(step))));
-    const int L = queries.levels();
     for (int64_t b = 0; b < batch.size(); ++b) {
         const uint64_t x = rng();
-        const int level = int((x & 0xffff) % uint64_t(L));
+        const int level = levels(x);
         batch.setQuery(b, queries.at(level, int64_t((x >> 16) % uint64_t(queries.count(level)))), level);
     }
 }

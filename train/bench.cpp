@@ -43,7 +43,7 @@ void runBenchmark(const TrainOptions& options, int steps, bool keepMemory) {
         auto since = [](Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); };
         for (int k = 0; k < steps + 2; ++k) {
             const auto start = Clock::now();
-            drawBatch(batch, t, options.seed, k);
+            drawBatch(batch, t, options.seed, k, LevelSampler(t.levels, 0.0));
             const double tDraw = since(start);
             model.zero_grad(true);
             auto d = model.forward(batch.q) - batch.target;

@@ -56,6 +56,8 @@ struct TrainOptions {
     double latentLearningRateScale = 1.0;
     // Also blur the pyramid during the curriculum (σ as the offset's, / 2^s per level), then not.
     bool pyramidCurriculum = false;
+    // Level sampling: P(level s) proportional to 2^(-levelDecay s); 0: uniform over the levels.
+    double levelDecay = 0.0;
     double initStddev = 0.1;          // pyramid latents ~ N(0, initStddev²); offset texture zeros
     double maxMinutes = 0;            // > 0: stop (and export) when training time reaches this
     double validateEverySeconds = 15;

@@ -158,11 +158,11 @@ std::string runConfig(const TrainOptions& o, const Dataset& d) {
     return fmt::format(
         "dataset={} R={} L={} c={} offset={} c_off={} L_off={} hidden={} offset_hidden={} layers={} iterations={} batch={} lr={} "
         "final_lr={} decay={} loss={} seed={} blur={}..{} curriculum={} init={} decoder_inputs={} cosine_factored={} "
-        "latent_lr_scale={} pyramid_curriculum={}",
+        "latent_lr_scale={} pyramid_curriculum={} level_decay={}",
         d.folder.string(), m.resolution, m.levels, m.channels, m.offset, m.offsetChannels, m.offsetLevels, m.hidden,
         m.offsetWidth(), m.layers, o.iterations, o.batch, o.learningRate, o.finalLearningRate, o.decayFraction, lossName(o.loss), o.seed,
         o.blurStart, o.blurEnd, o.curriculumFraction, o.initStddev, decoderInputsName(m.decoderLayout),
-        m.decoderLayout.cosineFactored, o.latentLearningRateScale, o.pyramidCurriculum);
+        m.decoderLayout.cosineFactored, o.latentLearningRateScale, o.pyramidCurriculum, o.levelDecay);
 }
 
 // Schedules, as functions of the run's progress f in [0, 1]: the step fraction, or with
@@ -299,6 +299,7 @@ TrainResult train(const TrainOptions& optionsIn) {
 
     auto previousHandler = std::signal(SIGINT, onInterrupt);
     Batch batch(o.batch);
+    const LevelSampler levelSampler(L, o.levelDecay);
     int64_t step = state.step;
     double trainingSeconds = state.seconds;
     double lossSum = 0;
@@ -347,9 +348,9 @@ TrainResult train(const TrainOptions& optionsIn) {
         setLearningRate(adam, learningRateAt(o, f), o.latentLearningRateScale);
         model.pyramidBlurSigma = o.pyramidCurriculum && f < o.curriculumFraction ? blurSigmaAt(o, f) : 0.0;
         if (targets.hasQueries())
-            drawQueryBatch(batch, targets.queries, o.seed, step);
+            drawQueryBatch(batch, targets.queries, o.seed, step, levelSampler);
         else
-            drawBatch(batch, targets.train, o.seed, step);
+            drawBatch(batch, targets.train, o.seed, step, levelSampler);
         model.zero_grad(true);  // undefined grads: no fill, and a frozen tensor gets no Adam step
         // The log loss is the NeuMIP authors' comb1: on the head without its max(0, ·), which
         // its clamp at -0.1 and its L1 term pull back up.
@@ -448,6 +449,7 @@ TrainResult train(const TrainOptions& optionsIn) {
     t["init_stddev"] = o.initStddev;
     t["latent_learning_rate_scale"] = o.latentLearningRateScale;
     t["pyramid_curriculum"] = o.pyramidCurriculum;
+    t["level_decay"] = o.levelDecay;
     if (o.model.offset)
         t["curriculum"] = {{"offset_blur_start_texels", o.blurStart},
                            {"offset_blur_end_texels", o.blurEnd},

@@ -66,7 +66,7 @@ TEST(QueryDataset, TargetsAreThePixelsOfTheFiles) {
     }
     // The batch the trainer draws carries those values: uv, directions and targets.
     Batch b(64);
-    drawQueryBatch(b, t.queries, 1, 0);
+    drawQueryBatch(b, t.queries, 1, 0, LevelSampler(t.queries.levels(), 0.0));
     for (int64_t k = 0; k < b.size(); ++k) {
         const int s = int(b.q.level[k].item<float>());
         bool found = false;
