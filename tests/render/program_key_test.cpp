@@ -74,7 +74,9 @@ std::vector<Variant> variants() {
 const ShaderOptions kOptions[] = {{.specialise = true, .foldSceneConstants = false},
                                   {.specialise = true, .foldSceneConstants = true},
                                   {.specialise = false, .foldSceneConstants = false},
-                                  {.specialise = false, .foldSceneConstants = true}};
+                                  {.specialise = false, .foldSceneConstants = true},
+                                  {.specialise = true, .foldSceneConstants = true, .forwardPlane = false},
+                                  {.specialise = false, .foldSceneConstants = false, .forwardPlane = false}};
 
 std::string joined(const ShaderSources& s) {
     return s.vertex + '\x1f' + s.fragment + '\x1f' + s.surfaceVertex + '\x1f' + s.surfaceFragment;
