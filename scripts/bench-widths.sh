@@ -1,8 +1,9 @@
 #!/bin/sh
 # Frame time against network width (docs/rendering.md, "Network width"): neumip-bench at 512² on
 # a material of each width, alternating, ROUNDS times, so that machine noise hits them alike.
-# Width 25: materials/variants/wool_twisted_c7h25, 20: the shipped wool_twisted, 16:
-# materials/variants/wool_twisted_h16 (the frame depends on the sizes, not on the weights).
+# Width (decoder/offset) 25/25: materials/variants/wool_twisted_c7h25, 20/16: the shipped
+# wool_twisted, 16/16: materials/variants/wool_twisted_h16 (the frame depends on the sizes, not
+# on the weights).
 # usage: scripts/bench-widths.sh [BUILD_DIR] [ROUNDS]   (defaults: build, 2)
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -12,7 +13,7 @@ bench="$build/app/neumip-bench"
 [ -x "$bench" ] || { echo "bench-widths: $bench not built" >&2; exit 1; }
 printf '%-6s %-8s %12s %12s %12s %12s\n' round width "plane full" "sphere full" "bare" "trivial"
 for round in $(seq "$rounds"); do
-    for spec in 25:variants/wool_twisted_c7h25 20:wool_twisted 16:variants/wool_twisted_h16; do
+    for spec in 25/25:variants/wool_twisted_c7h25 20/16:wool_twisted 16/16:variants/wool_twisted_h16; do
         width=${spec%%:*} material="$root/materials/${spec#*:}.neumip"
         "$bench" --backend osmesa --sizes 512 --frames 15 --material "$material" | awk -v r="$round" -v w="$width" '
             / 512² full / && /^plane/  { plane = $(NF-2) }

@@ -130,6 +130,9 @@ LOSS=l1
 if grep -q -- '--loss.*log' <<<"$HELP"; then LOSS=log; fi
 TRAIN_ARGS+=(--loss "$LOSS")
 if grep -q -- '--cosine-factored' <<<"$HELP"; then TRAIN_ARGS+=(--cosine-factored); fi
+# The rest of the shipped recipe (docs/training.md): the pyramid curriculum, level sampling.
+if grep -q -- '--pyramid-curriculum' <<<"$HELP"; then TRAIN_ARGS+=(--pyramid-curriculum); fi
+if grep -q -- '--level-decay' <<<"$HELP"; then TRAIN_ARGS+=(--level-decay 1); fi
 DESCRIPTION=$("$PY" -c 'import json, sys; print(json.load(open(sys.argv[1])).get("description", ""))' "$SOURCE")
 [ -n "$DESCRIPTION" ] && TRAIN_ARGS+=(--description "$DESCRIPTION")
 echo "== training: $DATASET -> $MATERIAL ($MINUTES min budget)"

@@ -10,7 +10,7 @@
 # at once, one thread each, each with its log in out/train-NAME.log: on a 2-core machine every
 # run then gets the same share, and the budgets are training-time budgets), HIDDEN (network
 # width, default 20; specular 25), OFFSET_HIDDEN (the offset network's width, default 16;
-# specular 25), RECIPE (default "--loss log --cosine-factored --pyramid-curriculum"), MINUTES_ALL (one budget
+# specular 25), RECIPE (default "--loss log --cosine-factored --pyramid-curriculum --level-decay 1"), MINUTES_ALL (one budget
 # for all).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -21,7 +21,8 @@ TRAIN="$BUILD/train/neumip-train"
 # The shipped configuration: 256² pyramid, 8 levels, 7 channels, 4 x HIDDEN networks, and the
 # recipe the A/B of docs/training.md ("Recipe A/B") chose: query datasets (NAME_q), the
 # log-space loss, the cosine factored out of the decoder, the blur curriculum on every pyramid
-# level (specular: MSE + 0.1 L1, no curriculum, as it ships). Width 20 (docs/training.md, "Network
+# level, level sampling P(s) ~ 2^-s ("Level sampling") (specular: MSE + 0.1 L1, neither, as it
+# ships). Width 20 (docs/training.md, "Network
 # width"): within 0.1 dB of width 25 at level 0 on cliff, wool and wool_twisted, for 67 % of the
 # multiply-adds; specular keeps 25 (width 16 lost 0.73 dB there).
 HIDDEN=${HIDDEN:-20}
@@ -30,10 +31,10 @@ HIDDEN=${HIDDEN:-20}
 OFFSET_HIDDEN=${OFFSET_HIDDEN:-16}
 COMMON="--resolution 256 --base-radius 0.5 --levels 8 --seed 1 --threads $THREADS"
 COMMON+=" --iterations 1000000 --batch 16384 --lr 3e-3 --final-lr 3e-4"
-RECIPE=${RECIPE:---loss log --cosine-factored --pyramid-curriculum}
+RECIPE=${RECIPE:---loss log --cosine-factored --pyramid-curriculum --level-decay 1}
 
 declare -A DATASET=([cliff]=cliff_q [specular]=specular_q [wool]=wool_q [wool_twisted]=wool_twisted_q
-                    [wool_twisted_nooffset]=wool_twisted_q [cobbles]=cobbles)
+                    [wool_twisted_nooffset]=wool_twisted_q [cobbles]=cobbles_q)
 # specular keeps MSE + 0.1 L1: with the log loss its coarse levels overshot the rare bright
 # highlights by orders of magnitude (docs/training.md, "Shipped materials").
 declare -A EXTRA=([cliff]="$RECIPE" [specular]="--loss mse+l1 --cosine-factored" [wool]="$RECIPE"

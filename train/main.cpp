@@ -31,10 +31,10 @@ int main(int argc, char** argv) {
         ->capture_default_str()->check(CLI::Range(1, 64));
     app.add_option("--offset-levels", o.model.offsetLevels, "offset texture levels (clamped to L)")
         ->capture_default_str()->check(CLI::Range(1, 16));
-    app.add_option("--hidden", o.model.hidden, "hidden layer width of both networks")
+    app.add_option("--hidden", o.model.hidden, "hidden layer width of the decoder (and of the offset network with --offset-hidden 0)")
         ->capture_default_str()->check(CLI::Range(1, 1024));
-    app.add_option("--offset-hidden", o.model.offsetHidden, "hidden layer width of the offset network (default: --hidden)")
-        ->check(CLI::Range(1, 1024));
+    app.add_option("--offset-hidden", o.model.offsetHidden, "hidden layer width of the offset network (0: --hidden)")
+        ->capture_default_str()->check(CLI::Range(0, 1024));
     app.add_option("--level-decay", o.levelDecay, "level sampling: P(level s) ~ 2^(-decay s); 0 uniform, 2 by texel count")
         ->capture_default_str()->check(CLI::Range(0.0, 8.0));
     app.add_option("--layers", o.model.layers, "linear layers per network")->capture_default_str()->check(CLI::Range(1, 16));

@@ -22,9 +22,9 @@ struct ModelOptions {
     bool offset = true;      // false: the baseline neural MBTF without the offset module
     int offsetChannels = 7;  // c_off
     int offsetLevels = 8;    // L_off (clamped to L)
-    int hidden = 20;         // width of the hidden layers of both networks (docs/training.md, "Network width")
+    int hidden = 20;         // width of the decoder's hidden layers (docs/training.md, "Network width")
     int layers = 4;          // linear layers per network (ReLU between them)
-    int offsetHidden = 0;    // width of the offset network's hidden layers; 0: `hidden`
+    int offsetHidden = 16;   // width of the offset network's hidden layers (docs/training.md, "Offset network width"); 0: `hidden`
     int offsetWidth() const { return offsetHidden > 0 ? offsetHidden : hidden; }
     float minCos = 0.6f;     // the 0.6 of H (NEUMIP.md §4)
     DecoderLayout decoderLayout;  // the decoder's direction inputs and whether cos θi is factored out

@@ -23,6 +23,7 @@ ModelOptions optionsOf(const Material& m) {
         o.offsetChannels = m.offset->texture.channels;
         o.offsetLevels = m.offset->texture.levelCount();
         o.minCos = m.offset->minCos;
+        o.offsetHidden = m.offset->network.layers.front().outputs;
     }
     o.hidden = m.decoder.layers.front().outputs;
     o.layers = int(m.decoder.layers.size());
