@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
     app.add_option("--levels", o.levels, "pyramid levels");
     app.add_option("--channels", o.channels, "latent channels");
     app.add_option("--seed", o.seed, "random seed");
+    app.add_option("--hidden", o.hidden, "width of the decoder's hidden layers")->check(CLI::Range(1, 1024));
+    app.add_option("--offset-hidden", o.offsetHidden, "width of the offset network's hidden layers (0: --hidden)")->check(CLI::Range(0, 1024));
     app.add_flag("--no-offset", noOffset, "leave out the neural offset module");
     CLI11_PARSE(app, argc, argv);
     o.offset = !noOffset;

@@ -12,7 +12,8 @@ struct TestMaterialOptions {
     int levels = 6;
     int channels = 7;
     bool offset = true;
-    int hidden = 25;      // width of the hidden layers
+    int hidden = 25;      // width of the decoder's hidden layers
+    int offsetHidden = 0; // width of the offset network's hidden layers; 0: `hidden`
     int hiddenLayers = 3; // 4 linear layers in all, as in the paper
     uint32_t seed = 1;
     DecoderLayout decoderLayout;  // the decoder's direction inputs and cosine factor
