@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
         ->capture_default_str()->check(CLI::Range(1, 16));
     app.add_option("--hidden", o.model.hidden, "hidden layer width of the decoder (and of the offset network with --offset-hidden 0)")
         ->capture_default_str()->check(CLI::Range(1, 1024));
-    app.add_option("--offset-hidden", o.model.offsetHidden, "hidden layer width of the offset network (0: --hidden)")
+    app.add_option("--offset-hidden", o.model.offsetHidden, "hidden layer width of the offset network (0: --hidden; the shipped materials: 16)")
         ->capture_default_str()->check(CLI::Range(0, 1024));
     app.add_option("--level-decay", o.levelDecay, "level sampling: P(level s) ~ 2^(-decay s); 0 uniform, 2 by texel count")
         ->capture_default_str()->check(CLI::Range(0.0, 8.0));

@@ -24,7 +24,10 @@ struct ModelOptions {
     int offsetLevels = 8;    // L_off (clamped to L)
     int hidden = 20;         // width of the decoder's hidden layers (docs/training.md, "Network width")
     int layers = 4;          // linear layers per network (ReLU between them)
-    int offsetHidden = 16;   // width of the offset network's hidden layers (docs/training.md, "Offset network width"); 0: `hidden`
+    // Width of the offset network's hidden layers; 0: `hidden`. The shipped materials use 16
+    // (docs/training.md, "Offset network width"), passed by the scripts: left at 0 here, since
+    // at 16 the trainer's 400-step smoke run on the synthetic dataset stalled (13 dB, 33 at 20).
+    int offsetHidden = 0;
     int offsetWidth() const { return offsetHidden > 0 ? offsetHidden : hidden; }
     float minCos = 0.6f;     // the 0.6 of H (NEUMIP.md §4)
     DecoderLayout decoderLayout;  // the decoder's direction inputs and whether cos θi is factored out
