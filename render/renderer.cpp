@@ -174,10 +174,11 @@ void Renderer::drawMaterialPass(const Shot& shot, const gl::Program& p, bool for
     state.framebuffer = framebuffer_.id();
     state.viewportWidth = width_;
     state.viewportHeight = height_;
-    // Two-pass mesh shots: shade only where the surface pass left depth < 1 (the triangle is at
-    // depth 1). A forward pass depth-tests the mesh itself (the default state).
-    if (forward) state.cullBackFaces = backFacesHidden(shot);
-    if (!forward) {
+    // A forward pass depth-tests the mesh itself (the default state). Two-pass mesh shots: shade
+    // only where the surface pass left depth < 1 (the triangle is at depth 1).
+    if (forward) {
+        state.cullBackFaces = backFacesHidden(shot);
+    } else {
         state.depthTest = !flat;
         state.depthFunc = GL_GREATER;
         state.depthWrite = false;

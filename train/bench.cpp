@@ -34,6 +34,7 @@ void runBenchmark(const TrainOptions& options, int steps, bool keepMemory) {
     NeuMipModel model(m, options.seed, options.initStddev);
     torch::optim::Adam adam(model.parameters(), torch::optim::AdamOptions(options.learningRate));
     Batch batch(options.batch);
+    const LevelSampler levels(t.levels, options.levelDecay);  // the trainer's draw
     auto phase = [&](const char* name, bool curriculum) {
         model.offsetBlurSigma = curriculum ? 4.0 : 0.0;
         if (!curriculum) model.setOffsetFrozen(true);
@@ -43,7 +44,7 @@ void runBenchmark(const TrainOptions& options, int steps, bool keepMemory) {
         auto since = [](Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); };
         for (int k = 0; k < steps + 2; ++k) {
             const auto start = Clock::now();
-            drawBatch(batch, t, options.seed, k, LevelSampler(t.levels, 0.0));
+            drawBatch(batch, t, options.seed, k, levels);
             const double tDraw = since(start);
             model.zero_grad(true);
             auto d = model.forward(batch.q) - batch.target;
