@@ -34,8 +34,14 @@ nlohmann::json commonIndex(const DatasetOptions& o, const MaterialSource& source
     index["bounces"] = o.bounces;
     index["seed"] = o.seed;
     index["sampler"] = samplerName(o.sampler);
-    index["directions"] = "uniform-projected-disk";
+    const bool mirrored = o.kind == DatasetKind::Queries && o.queryDirections.mirrorFraction > 0.0;
+    index["directions"] = mirrored ? "mirror-mixture" : "uniform-projected-disk";
     index["max_disk_radius"] = o.maxDiskRadius;
+    if (mirrored) {
+        index["mirror_fraction"] = o.queryDirections.mirrorFraction;
+        index["mirror_roughness"] = o.queryDirections.mirrorRoughness;
+        index["mirror_buffers"] = o.queryDirections.mirrorBuffers(o.buffers);
+    }
     index["height_scale"] = source.depth;
     return index;
 }
@@ -68,6 +74,7 @@ DatasetReport writeDataset(const DatasetOptions& o, const std::filesystem::path&
 
     if (queries) {
         std::filesystem::create_directories(dir / "queries");
+        const int firstMirrorBuffer = o.buffers - o.queryDirections.mirrorBuffers(o.buffers);
         for (int level = 0; level < o.levels; ++level) {
             const int n = o.resolution >> level;
             Image image(n, o.buffers * n, kQueryChannels);
@@ -76,9 +83,10 @@ DatasetReport writeDataset(const DatasetOptions& o, const std::filesystem::path&
                 o.buffers * n, o.threads,
                 [&](int row, RayCounter& counter) {
                     const int k = row / n, r = row % n;
+                    const double mirrorRoughness = k >= firstMirrorBuffer ? o.queryDirections.mirrorRoughness : 0.0;
                     const uint64_t samples = hashKey(o.seed, kQuerySamples, uint64_t(level), uint64_t(k));
                     for (int i = 0; i < n; ++i) {
-                        const Query q = datasetQuery(o.seed, level, k, i, r, n, o.maxDiskRadius);
+                        const Query q = datasetQuery(o.seed, level, k, i, r, n, o.maxDiskRadius, mirrorRoughness);
                         const glm::dvec3 m = estimateFootprint(scene, source, q.u, o.baseRadius / n, q.wo,
                                                                PatchLight::directional(q.wi), o.spp, o.bounces, o.sampler,
                                                                hashKey(samples, uint64_t(i), uint64_t(r)), counter);
@@ -148,7 +156,15 @@ std::vector<DirectionPair> datasetDirections(uint64_t seed, int pairs, int valid
     return out;
 }
 
-Query datasetQuery(uint64_t seed, int level, int buffer, int i, int r, int n, double radius) {
+glm::vec3 reflectAboutGgxHalfVector(glm::vec3 wi, double alpha, double xi0, double xi1) {
+    const double tanTheta = alpha * std::sqrt(xi0 / std::max(1.0 - xi0, 1e-12)), phi = 2.0 * M_PI * xi1;
+    const double cosTheta = 1.0 / std::sqrt(1.0 + tanTheta * tanTheta), sinTheta = tanTheta * cosTheta;
+    const glm::dvec3 h(sinTheta * std::cos(phi), sinTheta * std::sin(phi), cosTheta);
+    const glm::dvec3 w(wi);
+    return glm::vec3(glm::normalize(2.0 * glm::dot(w, h) * h - w));
+}
+
+Query datasetQuery(uint64_t seed, int level, int buffer, int i, int r, int n, double radius, double mirrorRoughness) {
     Random random(hashKey(hashKey(seed, kQueryDirections, uint64_t(level), uint64_t(buffer)), uint64_t(i), uint64_t(r)));
     Query q;
     const double xi0 = random.uniformDouble(), xi1 = random.uniformDouble();
@@ -157,6 +173,11 @@ Query datasetQuery(uint64_t seed, int level, int buffer, int i, int r, int n, do
     const double c = random.uniformDouble(), d = random.uniformDouble();
     q.wi = sampleProjectedDisk(a, b, radius);
     q.wo = sampleProjectedDisk(c, d, radius);
+    if (mirrorRoughness > 0.0) {  // drawn after the uniform ωo, so a uniform buffer's stream is unchanged
+        const double e = random.uniformDouble(), f = random.uniformDouble();
+        const glm::vec3 wo = reflectAboutGgxHalfVector(q.wi, mirrorRoughness, e, f);
+        if (wo.z > 0.0f && double(wo.x) * wo.x + double(wo.y) * wo.y <= radius * radius) q.wo = wo;
+    }
     return q;
 }
 

@@ -4,6 +4,7 @@
 // period per pair. Queries: per level s (N = R >> s texels), K buffers of N x N queries, each
 // with its own directions and sub-texel position, footprint σ0 texels of level s, plus
 // held-out pairs as images. Training and validation pairs come from separate seeded streams.
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -17,6 +18,19 @@
 namespace neumip::reference {
 
 enum class DatasetKind { Images, Queries };
+
+// How a query's ωo is drawn. With mirrorFraction 0 (the default) ωi and ωo are independent and
+// uniform on the projected disk. Otherwise the last round(mirrorFraction · K) buffers of every
+// level reflect ωi about a half vector drawn from a GGX distribution of roughness
+// mirrorRoughness around the macro normal, so a glossy source's highlight, which uniform pairs
+// hit a few per cent of the time, gets many samples per texel; a reflection outside the disk
+// falls back to the uniform ωo. The first buffers stay uniform, bit for bit those of a uniform
+// dataset, and the trainer measures its train / held-out gap on them.
+struct QueryDirections {
+    double mirrorFraction = 0.0;
+    double mirrorRoughness = 0.2;
+    int mirrorBuffers(int buffers) const { return int(std::lround(mirrorFraction * buffers)); }
+};
 
 inline constexpr double kDefaultMaxDiskRadius = 0.995;  // |xy|² <= 0.99, the authors' disk
 
@@ -36,6 +50,7 @@ struct DatasetOptions {
     int threads = 1;
     double baseRadius = 0.5;        // σ0, texels
     double maxDiskRadius = kDefaultMaxDiskRadius;
+    QueryDirections queryDirections;  // queries: how ωo is drawn given ωi
     SamplerKind sampler = SamplerKind::Sobol;
     bool progress = true;
     // Called after each file is written (tests make a run fail part way with it).
@@ -66,6 +81,10 @@ struct Query {
     glm::dvec2 u;
     glm::vec3 wi, wo;
 };
-Query datasetQuery(uint64_t seed, int level, int buffer, int i, int r, int n, double radius);
+// mirrorRoughness > 0: a mirror-sampled buffer's query (QueryDirections).
+Query datasetQuery(uint64_t seed, int level, int buffer, int i, int r, int n, double radius,
+                   double mirrorRoughness = 0.0);
+// ωi reflected about the half vector whose slope is drawn from GGX of roughness alpha by (xi0, xi1).
+glm::vec3 reflectAboutGgxHalfVector(glm::vec3 wi, double alpha, double xi0, double xi1);
 
 }  // namespace neumip::reference

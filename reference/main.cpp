@@ -1,6 +1,7 @@
 // neumip-reference: ground truth for NeuMIP materials (docs/reference.md).
 #include <cstdio>
 #include <exception>
+#include <stdexcept>
 #include <thread>
 
 #include <CLI/CLI.hpp>
@@ -31,6 +32,12 @@ int main(int argc, char** argv) {
     datasetCommand->add_option("--kind", datasetKind, "images (one σ0 image per direction pair) or queries (per-sample directions, every level)")
         ->check(CLI::IsMember({"images", "queries"}));
     datasetCommand->add_option("--buffers", dataset.buffers, "queries: buffers K per level")->check(CLI::Range(1, 1 << 16));
+    datasetCommand->add_option("--mirror-fraction", dataset.queryDirections.mirrorFraction,
+                               "queries: fraction whose ωo reflects ωi about a GGX-drawn half vector (glossy sources)")
+        ->check(CLI::Range(0.0, 1.0));
+    datasetCommand->add_option("--mirror-roughness", dataset.queryDirections.mirrorRoughness,
+                               "queries: GGX roughness of those half vectors")
+        ->check(CLI::Range(0.01, 2.0));
     datasetCommand->add_option("--levels", dataset.levels, "queries: levels L")->check(CLI::Range(1, 16));
     datasetCommand->add_option("--sampler", datasetSampler, "sobol (Owen-scrambled low discrepancy) or independent")
         ->check(CLI::IsMember({"independent", "sobol"}));
@@ -81,6 +88,8 @@ int main(int argc, char** argv) {
         bench.sampler = parseSamplerKind(benchSampler);
         render.sampler = parseSamplerKind(renderSampler);
         if (*datasetCommand) {
+            if (dataset.kind == DatasetKind::Images && dataset.queryDirections.mirrorFraction > 0.0)
+                throw std::runtime_error("--mirror-fraction: only for --kind queries (an image's pair is shared by every texel)");
             const DatasetReport report = makeDataset(dataset);
             std::fprintf(stderr, "wrote %s: %.1f s, %.3g rays, %.2f Mrays/s\n", dataset.out.c_str(), report.seconds,
                          double(report.rays), report.rays / report.seconds * 1e-6);

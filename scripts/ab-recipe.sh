@@ -9,6 +9,8 @@
 # An arm is a "+"-joined list of recipe options, or "base":
 #   queries  the query dataset datasets/NAME_q (per-sample directions; docs/dataset-format.md)
 #            instead of the image dataset datasets/NAME
+#   mirror   the query dataset with mirror-sampled directions datasets/NAME_qm (--mirror-fraction
+#            of scripts/make-datasets.sh; docs/dataset-format.md)
 #   log      the log-space loss (--loss log) instead of the old one (l1; specular mse+l1)
 #   cos      the cosine factored out of the decoder (--cosine-factored)
 #   half     the half vector as a third decoder input (--decoder-inputs wi wo half)
@@ -37,6 +39,7 @@ run_arm() {  # MATERIAL ARM
         case $option in
             base) ;;
             queries) dataset="datasets/${material}_q" ;;
+            mirror) dataset="datasets/${material}_qm" ;;
             log) loss=log ;;
             cos) extra+=(--cosine-factored) ;;
             half) extra+=(--decoder-inputs wi wo half) ;;

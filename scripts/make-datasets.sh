@@ -2,6 +2,8 @@
 # Makes the training datasets of the shipped materials (docs/reference.md, "Datasets"), into the
 # git-ignored datasets/ folder, one seeded command per dataset (each printed before it runs):
 #   datasets/NAME_q  query dataset: 128 buffers per level, 8 levels at 256² >> s, 40 held-out pairs
+#   datasets/NAME_qm query dataset as NAME_q, half of its ωo mirror-sampled about GGX half vectors of
+#                    roughness 0.2 (glossy sources: their highlights get many samples per texel)
 #   datasets/NAME    image dataset: 200 training + 40 held-out direction pairs at 256²
 # both with directions on the projected disk of radius 0.995, SPP paths per pixel of the
 # low-discrepancy sampler, one indirect bounce, seed 1. The tool writes DIR.partial and renames
@@ -32,19 +34,21 @@ images() {  # NAME SOURCE [OPTION...]
         --spp "$SPP" --bounces 1 --seed 1 --threads "$THREADS" "${@:3}"
 }
 
-queries() {  # NAME SOURCE
+queries() {  # NAME SOURCE [OPTION...]
     run "$REF" dataset "sources/$2.json" --out "datasets/$1" --kind queries \
         --resolution 256 --buffers 128 --levels 8 --validation 40 --max-disk-radius 0.995 \
-        --spp "$SPP" --bounces 1 --seed 1 --threads "$THREADS"
+        --spp "$SPP" --bounces 1 --seed 1 --threads "$THREADS" "${@:3}"
 }
 
 names=("$@")
 [ ${#names[@]} -gt 0 ] || names=(cliff_q cliff specular_q specular wool_q wool wool_twisted_q wool_twisted cobbles_q)
 for name in "${names[@]}"; do
     if [ "$name" = wool_twisted_wide ]; then images "$name" wool_twisted --max-disk-radius 0.99; continue; fi
-    material=${name%_q}
+    material=${name%_q}; material=${material%_qm}
     [ -f "sources/$material.json" ] || { echo "make-datasets: no source sources/$material.json" >&2; exit 1; }
     start=$(date +%s)
-    if [ "$name" != "$material" ]; then queries "$name" "$material"; else images "$name" "$material"; fi
+    if [ "$name" = "${material}_qm" ]; then queries "$name" "$material" --mirror-fraction 0.5 --mirror-roughness 0.2
+    elif [ "$name" != "$material" ]; then queries "$name" "$material"
+    else images "$name" "$material"; fi
     echo "make-datasets: datasets/$name: $(( $(date +%s) - start )) s" >&2
 done

@@ -33,11 +33,10 @@ COMMON="--resolution 256 --base-radius 0.5 --levels 8 --seed 1 --threads $THREAD
 COMMON+=" --iterations 1000000 --batch 16384 --lr 3e-3 --final-lr 3e-4"
 RECIPE=${RECIPE:---loss log --cosine-factored --pyramid-curriculum --level-decay 1}
 
-declare -A DATASET=([cliff]=cliff_q [specular]=specular_q [wool]=wool_q [wool_twisted]=wool_twisted_q
+declare -A DATASET=([cliff]=cliff_q [specular]=specular_qm [wool]=wool_q [wool_twisted]=wool_twisted_q
                     [wool_twisted_nooffset]=wool_twisted_q [cobbles]=cobbles_q)
-# specular keeps MSE + 0.1 L1: with the log loss its coarse levels overshot the rare bright
-# highlights by orders of magnitude (docs/training.md, "Shipped materials").
-declare -A EXTRA=([cliff]="$RECIPE" [specular]="--loss mse+l1 --cosine-factored" [wool]="$RECIPE"
+# specular trains on its mirror-sampled query dataset (docs/training.md, "Mirror-sampled queries").
+declare -A EXTRA=([cliff]="$RECIPE" [specular]="$RECIPE" [wool]="$RECIPE"
                   [wool_twisted]="$RECIPE" [wool_twisted_nooffset]="$RECIPE --no-offset" [cobbles]="$RECIPE")
 declare -A WIDTH=([specular]=25)
 declare -A OFFSET_WIDTH=([specular]=25)

@@ -87,7 +87,8 @@ Dataset readDataset(const std::filesystem::path& folder) {
                        "sampler", "directions", "max_disk_radius", "height_scale", "pairs"});
     else
         root.onlyKeys({"format", "version", "kind", "source", "name", "resolution", "base_radius", "spp", "bounces", "seed",
-                       "sampler", "directions", "max_disk_radius", "height_scale", "pairs", "levels", "buffers", "queries"});
+                       "sampler", "directions", "max_disk_radius", "mirror_fraction", "mirror_roughness", "mirror_buffers", "height_scale", "pairs",
+                       "levels", "buffers", "queries"});
     dataset.folder = std::filesystem::absolute(folder);
     dataset.name = root.has("name") ? root["name"].string() : folder.filename().string();
     dataset.source = root.has("source") ? root["source"].string() : "";
@@ -124,6 +125,12 @@ Dataset readDataset(const std::filesystem::path& folder) {
     const JsonField buffers = root["buffers"];
     if (!buffers.value().is_number_integer() || buffers.integer() < 1) buffers.fail("must be a positive integer");
     dataset.buffers = buffers.integer();
+    if (root.has("mirror_buffers")) {
+        const JsonField mirror = root["mirror_buffers"];
+        if (!mirror.value().is_number_integer() || mirror.integer() < 0 || mirror.integer() >= dataset.buffers)
+            mirror.fail(fmt::format("must be an integer 0 .. {} (buffers - 1)", dataset.buffers - 1));
+        dataset.mirrorBuffers = mirror.integer();
+    }
     const JsonField levels = root["levels"];
     if (!levels.value().is_number_integer() || levels.integer() < 1 || (dataset.resolution >> (levels.integer() - 1)) < 1)
         levels.fail(fmt::format("must be 1 .. {} for resolution {}", int(std::log2(dataset.resolution)) + 1, dataset.resolution));
@@ -206,6 +213,7 @@ DatasetTargets buildTargets(const Dataset& dataset, int levels, int threads, con
             throw DatasetError(fmt::format("{}: has query files for {} levels, {} were asked for",
                                            (dataset.folder / "dataset.json").string(), dataset.queries.size(), levels));
         for (int s = 0; s < levels; ++s) targets.queries.perLevel.push_back(readQueries(dataset.queries[s], dataset.buffers));
+        targets.queries.uniformShare = double(dataset.buffers - dataset.mirrorBuffers) / dataset.buffers;
     }
     return targets;
 }

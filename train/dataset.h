@@ -1,4 +1,5 @@
 #pragma once
+#include <cmath>
 // A reference dataset (docs/dataset-format.md) and the level targets the trainer fits: for each
 // direction pair and pyramid level s, the σ0 image blurred to σ_s = σ0 · 2^s (docs/conventions.md,
 // "Dataset levels").
@@ -47,6 +48,7 @@ struct Dataset {
     float baseRadius = 0.5f;  // σ0, texels
     std::vector<DirectionPair> pairs;  // queries kind: the held-out pairs only
     int buffers = 0;                   // queries kind: K buffers per level
+    int mirrorBuffers = 0;             // queries kind: the last ones, mirror-sampled (not uniform)
     std::vector<QueryFile> queries;    // queries kind: one per level, level order
 };
 
@@ -71,9 +73,11 @@ struct LevelTargets {
 inline constexpr int kQueryValues = kQueryChannels;
 struct LevelQueries {
     std::vector<std::vector<float>> perLevel;
+    double uniformShare = 1.0;  // the leading share of each level drawn like the held-out pairs
     int levels() const { return int(perLevel.size()); }
     int64_t count(int level) const { return int64_t(perLevel[level].size() / kQueryValues); }
     const float* at(int level, int64_t k) const { return &perLevel[level][size_t(k) * kQueryValues]; }
+    int64_t uniformCount(int level) const { return int64_t(std::llround(double(count(level)) * uniformShare)); }
 };
 
 struct DatasetTargets {

@@ -124,14 +124,15 @@ LevelErrors errorsOnPairs(NeuMipModel& model, const LevelTargets& v, int maxPair
 
 // The error on training data measured like the held-out one: as many samples per level as
 // `pairs` held-out images have (the first ones of a query dataset's levels, or the first
-// `pairs` training images), so the train / held-out gap says how much the model overfits.
+// `pairs` training images), so the train / held-out gap says how much the model overfits. A
+// query dataset's mirror-sampled buffers are left out: they are not drawn like the held-out pairs.
 LevelErrors errorsOnTrainingData(NeuMipModel& model, const DatasetTargets& targets, int pairs) {
     if (!targets.hasQueries()) return errorsOnPairs(model, targets.train, pairs);
     const int L = targets.queries.levels(), R = targets.validation.resolution;
     LevelErrors errors(L);
     const int64_t chunk = 1 << 16;
     for (int s = 0; s < L; ++s) {
-        const int64_t n = std::min(targets.queries.count(s), int64_t(pairs) * R * R);
+        const int64_t n = std::min(targets.queries.uniformCount(s), int64_t(pairs) * R * R);
         for (int64_t start = 0; start < n; start += chunk) {
             Batch batch(std::min(chunk, n - start));
             for (int64_t k = 0; k < batch.size(); ++k) batch.setQuery(k, targets.queries.at(s, start + k), s);
@@ -255,8 +256,8 @@ TrainResult train(const TrainOptions& optionsIn) {
                     dataset.pairs.size(), dataset.resolution, dataset.resolution, dataset.baseRadius, L));
     const DatasetTargets targets = buildTargets(dataset, L, std::max(1, o.threads), circulantPeriodicBlur);
     if (targets.hasQueries())
-        say(fmt::format("targets ready in {:.1f} s: {} query buffers per level, {} validation pairs",
-                        secondsSince(prepStart), dataset.buffers, targets.validation.pairCount()));
+        say(fmt::format("targets ready in {:.1f} s: {} query buffers per level ({} mirror-sampled), {} validation pairs",
+                        secondsSince(prepStart), dataset.buffers, dataset.mirrorBuffers, targets.validation.pairCount()));
     else
         say(fmt::format("targets ready in {:.1f} s: {} train, {} validation pairs", secondsSince(prepStart),
                         targets.train.pairCount(), targets.validation.pairCount()));

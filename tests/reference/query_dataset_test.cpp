@@ -145,5 +145,66 @@ TEST(QueryDataset, FailedRunLeavesNothingUnderTheFinalName) {
     EXPECT_FALSE(std::filesystem::exists(dir / "q"));
 }
 
+// Mirror-sampled buffers: the reflection about a GGX half vector mirrors ωi exactly about h; a
+// mirror query keeps its uniform twin's position and ωi; about half of them (GGX slope < α has
+// probability 1/2) sit near the mirror configuration (half vector within 0.2 of the normal in
+// slope) against ~8 % of independent directions; every direction stays on the disk.
+TEST(QueryDataset, MirrorMixtureDirections) {
+    const glm::vec3 wi = glm::normalize(glm::vec3(0.3f, -0.2f, 0.9f));
+    const glm::vec3 mirrored = reflectAboutGgxHalfVector(wi, 0.2, 0.0, 0.37);
+    EXPECT_NEAR(mirrored.x, -wi.x, 1e-6f);
+    EXPECT_NEAR(mirrored.y, -wi.y, 1e-6f);
+    EXPECT_NEAR(mirrored.z, wi.z, 1e-6f);
+
+    const double radius = kDefaultMaxDiskRadius;
+    auto nearMirror = [](const Query& q) {
+        const glm::vec3 h = glm::normalize(q.wi + q.wo);
+        return std::sqrt(1.0f - h.z * h.z) / h.z < 0.2f;
+    };
+    int uniformNear = 0, mixtureNear = 0;
+    const int n = 64;
+    for (int r = 0; r < n; ++r)
+        for (int i = 0; i < n; ++i) {
+            const Query plain = datasetQuery(7, 0, 1, i, r, n, radius);
+            const Query mixed = datasetQuery(7, 0, 1, i, r, n, radius, 0.2);
+            EXPECT_EQ(mixed.wi, plain.wi);
+            EXPECT_EQ(mixed.u, plain.u);
+            EXPECT_GT(mixed.wo.z, 0.0f);
+            EXPECT_LE(std::hypot(mixed.wo.x, mixed.wo.y), radius + 1e-6);
+            EXPECT_NEAR(glm::length(mixed.wo), 1.0f, 1e-5f);
+            uniformNear += nearMirror(plain);
+            mixtureNear += nearMirror(mixed);
+        }
+    const double uniformShare = double(uniformNear) / (n * n), mixtureShare = double(mixtureNear) / (n * n);
+    EXPECT_LT(uniformShare, 0.12);
+    EXPECT_GT(mixtureShare, 0.42);
+    EXPECT_LT(mixtureShare, 0.60);
+}
+
+TEST(QueryDataset, MirrorMixtureIsRecorded) {
+    const auto dir = testing::temporaryFolder("query_dataset_mirror");
+    DatasetOptions o = flatQueries(dir);
+    o.buffers = 4;
+    o.queryDirections.mirrorFraction = 0.5;
+    makeDataset(o);
+    const nlohmann::json index = nlohmann::json::parse(std::ifstream(dir / "q/dataset.json"));
+    EXPECT_EQ(index["directions"], "mirror-mixture");
+    EXPECT_EQ(index["mirror_fraction"], 0.5);
+    EXPECT_EQ(index["mirror_roughness"], 0.2);
+    EXPECT_EQ(index["mirror_buffers"], 2);
+    // The uniform buffers (the first two) are those of the uniform dataset, bit for bit.
+    DatasetOptions plain = flatQueries(dir);
+    plain.buffers = 4;
+    plain.out = dir / "plain";
+    makeDataset(plain);
+    for (int s = 0; s < 3; ++s) {
+        const std::string file = "queries/level" + std::to_string(s) + ".exr";
+        const Image mixed = readImage(dir / "q" / file), uniform = readImage(dir / "plain" / file);
+        const size_t half = mixed.pixels.size() / 2;
+        EXPECT_TRUE(std::equal(mixed.pixels.begin(), mixed.pixels.begin() + half, uniform.pixels.begin())) << file;
+        EXPECT_FALSE(std::equal(mixed.pixels.begin() + half, mixed.pixels.end(), uniform.pixels.begin() + half)) << file;
+    }
+}
+
 }  // namespace
 }  // namespace neumip::reference

@@ -120,6 +120,7 @@ TEST(QueryDataset, WrongSizeAndMissingFieldsAreRefused) {
     withJson([](auto& j) { j["queries"][1]["resolution"] = 8; }, "field \"queries[1].resolution\"");
     withJson([](auto& j) { j["queries"].erase(2); }, "one file per level");
     withJson([](auto& j) { j["kind"] = "rays"; }, "\"kind\"");
+    withJson([](auto& j) { j["mirror_buffers"] = 2; }, "field \"mirror_buffers\": must be an integer 0 .. 1");
     std::ofstream(dir / "dataset.json") << good.dump();
     // A file of the wrong height: 3 buffers where the index says 2.
     Image wrong(8, 24, kQueryValues, 0.5f);
@@ -130,6 +131,23 @@ TEST(QueryDataset, WrongSizeAndMissingFieldsAreRefused) {
     Image unnamed(8, 16, kQueryValues, 0.5f);
     writeImage(dir / "queries/level0.exr", unnamed);
     expectRefused(dir, "channel 0 is named", dir / "queries/level0.exr");
+}
+
+// Mirror-sampled buffers are read like the others; the train / held-out gap is measured on the
+// uniform ones, which lead every level.
+TEST(QueryDataset, MirrorBuffersAreTrainedButNotMeasured) {
+    const fs::path dir = tinyQueryDataset("mirror");
+    nlohmann::json doc;
+    std::ifstream(dir / "dataset.json") >> doc;
+    doc["mirror_buffers"] = 1;
+    std::ofstream(dir / "dataset.json") << doc.dump();
+    const Dataset d = readDataset(dir);
+    EXPECT_EQ(d.mirrorBuffers, 1);
+    const DatasetTargets t = buildTargets(d, 3, 1);
+    for (int s = 0; s < 3; ++s) {
+        EXPECT_EQ(t.queries.count(s), 2 * (8 >> s) * (8 >> s));
+        EXPECT_EQ(t.queries.uniformCount(s), (8 >> s) * (8 >> s));
+    }
 }
 
 TEST(QueryDataset, ShortRunLearnsTheMaterial) {
