@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # One command from a material source to a trained material with a card (docs/make-material.md):
 #
-#   scripts/make-material.sh SOURCE.json [--minutes M] [--name NAME] [--buffers K] [--quick]
+#   scripts/make-material.sh SOURCE.json [--minutes M] [--name NAME] [--buffers K] [--mirror F] [--quick]
 #
 #   --minutes M  training-time budget (default 10; --quick: 1)
 #   --name NAME  material name (default: the source's "name", else the file's stem)
 #   --buffers K  query buffers per level of the dataset (default 128; --quick: 32)
+#   --mirror F   mirror-sample that share of the query buffers (0 .. 1, default 0; 0.5 for a glossy
+#                source with a sharp highlight: docs/training.md, "Mirror-sampled queries")
 #
 #   1. dataset   neumip-reference dataset (query kind where the tool has it) -> datasets/NAME
 #   2. training  neumip-train, a time budget of M minutes (default 10)        -> materials/NAME.neumip
@@ -27,12 +29,13 @@ cd "$(dirname "$0")/.."
 usage() { awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit "${1:-0}"; }
 fail() { echo "make-material: $*" >&2; exit 1; }
 
-SOURCE="" NAME="" MINUTES="" QUICK=0 BUFFERS=""
+SOURCE="" NAME="" MINUTES="" QUICK=0 BUFFERS="" MIRROR=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --minutes) [ $# -ge 2 ] || fail "--minutes needs a value"; MINUTES=$2; shift 2 ;;
     --name) [ $# -ge 2 ] || fail "--name needs a value"; NAME=$2; shift 2 ;;
     --buffers) [ $# -ge 2 ] || fail "--buffers needs a value"; BUFFERS=$2; shift 2 ;;
+    --mirror) [ $# -ge 2 ] || fail "--mirror needs a value"; MIRROR=$2; shift 2 ;;
     --quick) QUICK=1; shift ;;
     -h|--help) usage 0 ;;
     -*) echo "make-material: unknown option $1" >&2; usage 2 ;;
@@ -43,6 +46,7 @@ done
 [ -f "$SOURCE" ] || fail "no source file $SOURCE"
 [ -z "$MINUTES" ] || [[ "$MINUTES" =~ ^[0-9]+([.][0-9]+)?$ ]] || fail "--minutes must be a number of minutes, got $MINUTES"
 [ -z "$BUFFERS" ] || [[ "$BUFFERS" =~ ^[1-9][0-9]*$ ]] || fail "--buffers must be a positive integer, got $BUFFERS"
+[[ "$MIRROR" =~ ^(0([.][0-9]+)?|1([.]0*)?|[.][0-9]+)$ ]] || fail "--mirror must be a share from 0 to 1, got $MIRROR"
 
 BUILD_REF=${BUILD_REF:-build-ref}
 BUILD_TRAIN=${BUILD_TRAIN:-build-train}
@@ -91,12 +95,14 @@ step="the dataset ($DATASET)"
 t0=$(date +%s)
 if [ -f "$DATASET/dataset.json" ]; then
   # Reused only if it was made with this run's settings.
-  "$PY" - "$DATASET/dataset.json" "$RES" "$SPP" "$LEVELS" "$BUFFERS" <<'PYEOF' || fail "$DATASET was made with other settings: delete it (rm -r $DATASET) or pick another --name"
+  "$PY" - "$DATASET/dataset.json" "$RES" "$SPP" "$LEVELS" "$BUFFERS" "$MIRROR" <<'PYEOF' || fail "$DATASET was made with other settings: delete it (rm -r $DATASET) or pick another --name"
 import json, sys
 d = json.load(open(sys.argv[1]))
 want = {"resolution": int(sys.argv[2]), "spp": int(sys.argv[3])}
 if d.get("kind") == "queries":
     want.update(levels=int(sys.argv[4]), buffers=int(sys.argv[5]))
+    if float(sys.argv[6]) > 0 or "mirror_fraction" in d:
+        want.update(mirror_fraction=float(sys.argv[6]))
 bad = {k: (d.get(k), v) for k, v in want.items() if d.get(k) != v}
 for k, (have, v) in bad.items():
     print(f"make-material: {sys.argv[1]}: {k} is {have}, this run wants {v}", file=sys.stderr)
@@ -106,7 +112,9 @@ PYEOF
 else
   if "$REF" dataset --help 2>&1 | grep -q -- '--kind'; then
     KIND_ARGS=(--kind queries --buffers "$BUFFERS" --levels "$LEVELS" --validation "$VALIDATION")
+    [ "$MIRROR" = 0 ] || KIND_ARGS+=(--mirror-fraction "$MIRROR")
   else
+    [ "$MIRROR" = 0 ] || fail "--mirror needs a query dataset, which this $REF cannot write"
     KIND_ARGS=(--pairs "$PAIRS" --validation "$VALIDATION")
   fi
   echo "== dataset: $SOURCE -> $DATASET"

@@ -21,8 +21,8 @@ TRAIN="$BUILD/train/neumip-train"
 # The shipped configuration: 256² pyramid, 8 levels, 7 channels, 4 x HIDDEN networks, and the
 # recipe the A/B of docs/training.md ("Recipe A/B") chose: query datasets (NAME_q), the
 # log-space loss, the cosine factored out of the decoder, the blur curriculum on every pyramid
-# level, level sampling P(s) ~ 2^-s ("Level sampling") (specular: MSE + 0.1 L1, neither, as it
-# ships). Width 20 (docs/training.md, "Network
+# level, level sampling P(s) ~ 2^-s ("Level sampling"); specular on its mirror-sampled query
+# dataset (NAME_qm, "Mirror-sampled queries"). Width 20 (docs/training.md, "Network
 # width"): within 0.1 dB of width 25 at level 0 on cliff, wool and wool_twisted, for 67 % of the
 # multiply-adds; specular keeps 25 (width 16 lost 0.73 dB there).
 HIDDEN=${HIDDEN:-20}
