@@ -34,13 +34,22 @@ nlohmann::json commonIndex(const DatasetOptions& o, const MaterialSource& source
     index["bounces"] = o.bounces;
     index["seed"] = o.seed;
     index["sampler"] = samplerName(o.sampler);
-    const bool mirrored = o.kind == DatasetKind::Queries && o.queryDirections.mirrorFraction > 0.0;
-    index["directions"] = mirrored ? "mirror-mixture" : "uniform-projected-disk";
+    const QueryDirections& d = o.queryDirections;
+    const bool queries = o.kind == DatasetKind::Queries;
+    const bool mirrored = queries && d.mirrorBuffers(o.buffers) > 0, grazing = queries && d.grazingBuffers(o.buffers) > 0;
+    index["directions"] = mirrored && grazing ? "mirror-grazing-mixture"
+                          : mirrored          ? "mirror-mixture"
+                          : grazing           ? "grazing-mixture"
+                                              : "uniform-projected-disk";
     index["max_disk_radius"] = o.maxDiskRadius;
     if (mirrored) {
-        index["mirror_fraction"] = o.queryDirections.mirrorFraction;
-        index["mirror_roughness"] = o.queryDirections.mirrorRoughness;
-        index["mirror_buffers"] = o.queryDirections.mirrorBuffers(o.buffers);
+        index["mirror_fraction"] = d.mirrorFraction;
+        index["mirror_roughness"] = d.mirrorRoughness;
+        index["mirror_buffers"] = d.mirrorBuffers(o.buffers);
+    }
+    if (grazing) {
+        index["grazing_fraction"] = d.grazingFraction;
+        index["grazing_buffers"] = d.grazingBuffers(o.buffers);
     }
     index["height_scale"] = source.depth;
     return index;
@@ -74,7 +83,9 @@ DatasetReport writeDataset(const DatasetOptions& o, const std::filesystem::path&
 
     if (queries) {
         std::filesystem::create_directories(dir / "queries");
-        const int firstMirrorBuffer = o.buffers - o.queryDirections.mirrorBuffers(o.buffers);
+        if (o.queryDirections.mirrorBuffers(o.buffers) + o.queryDirections.grazingBuffers(o.buffers) >= o.buffers)
+            throw std::runtime_error("--mirror-fraction and --grazing-fraction leave no uniform buffer of " +
+                                     std::to_string(o.buffers) + " (the trainer measures its train / held-out gap on those)");
         for (int level = 0; level < o.levels; ++level) {
             const int n = o.resolution >> level;
             Image image(n, o.buffers * n, kQueryChannels);
@@ -83,10 +94,11 @@ DatasetReport writeDataset(const DatasetOptions& o, const std::filesystem::path&
                 o.buffers * n, o.threads,
                 [&](int row, RayCounter& counter) {
                     const int k = row / n, r = row % n;
-                    const double mirrorRoughness = k >= firstMirrorBuffer ? o.queryDirections.mirrorRoughness : 0.0;
+                    const QueryKind kind = o.queryDirections.kindOf(k, o.buffers);
                     const uint64_t samples = hashKey(o.seed, kQuerySamples, uint64_t(level), uint64_t(k));
                     for (int i = 0; i < n; ++i) {
-                        const Query q = datasetQuery(o.seed, level, k, i, r, n, o.maxDiskRadius, mirrorRoughness);
+                        const Query q = datasetQuery(o.seed, level, k, i, r, n, o.maxDiskRadius, kind,
+                                                       o.queryDirections.mirrorRoughness);
                         const glm::dvec3 m = estimateFootprint(scene, source, q.u, o.baseRadius / n, q.wo,
                                                                PatchLight::directional(q.wi), o.spp, o.bounces, o.sampler,
                                                                hashKey(samples, uint64_t(i), uint64_t(r)), counter);
@@ -164,7 +176,14 @@ glm::vec3 reflectAboutGgxHalfVector(glm::vec3 wi, double alpha, double xi0, doub
     return glm::vec3(glm::normalize(2.0 * glm::dot(w, h) * h - w));
 }
 
-Query datasetQuery(uint64_t seed, int level, int buffer, int i, int r, int n, double radius, double mirrorRoughness) {
+glm::vec3 sampleCap(double xi0, double xi1, double radius) {
+    const double zMin = std::sqrt(std::max(0.0, 1.0 - radius * radius));
+    const double z = zMin + (1.0 - zMin) * xi0, r = std::sqrt(std::max(0.0, 1.0 - z * z)), phi = 2.0 * M_PI * xi1;
+    return glm::vec3(float(r * std::cos(phi)), float(r * std::sin(phi)), float(z));
+}
+
+Query datasetQuery(uint64_t seed, int level, int buffer, int i, int r, int n, double radius, QueryKind kind,
+                   double mirrorRoughness) {
     Random random(hashKey(hashKey(seed, kQueryDirections, uint64_t(level), uint64_t(buffer)), uint64_t(i), uint64_t(r)));
     Query q;
     const double xi0 = random.uniformDouble(), xi1 = random.uniformDouble();
@@ -173,7 +192,13 @@ Query datasetQuery(uint64_t seed, int level, int buffer, int i, int r, int n, do
     const double c = random.uniformDouble(), d = random.uniformDouble();
     q.wi = sampleProjectedDisk(a, b, radius);
     q.wo = sampleProjectedDisk(c, d, radius);
-    if (mirrorRoughness > 0.0) {  // drawn after the uniform ωo, so a uniform buffer's stream is unchanged
+    // Drawn after the uniform query, so a uniform buffer's stream is unchanged.
+    if (kind == QueryKind::Grazing) {
+        const double e = random.uniformDouble(), f = random.uniformDouble();
+        const double g = random.uniformDouble(), h = random.uniformDouble();
+        q.wi = sampleCap(e, f, radius);
+        q.wo = sampleCap(g, h, radius);
+    } else if (kind == QueryKind::Mirror) {
         const double e = random.uniformDouble(), f = random.uniformDouble();
         const glm::vec3 wo = reflectAboutGgxHalfVector(q.wi, mirrorRoughness, e, f);
         if (wo.z > 0.0f && double(wo.x) * wo.x + double(wo.y) * wo.y <= radius * radius) q.wo = wo;

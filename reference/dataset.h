@@ -19,17 +19,28 @@ namespace neumip::reference {
 
 enum class DatasetKind { Images, Queries };
 
-// How a query's ωo is drawn. With mirrorFraction 0 (the default) ωi and ωo are independent and
-// uniform on the projected disk. Otherwise the last round(mirrorFraction · K) buffers of every
-// level reflect ωi about a half vector drawn from a GGX distribution of roughness
-// mirrorRoughness around the macro normal, so a glossy source's highlight, which uniform pairs
-// hit a few per cent of the time, gets many samples per texel; a reflection outside the disk
-// falls back to the uniform ωo. The first buffers stay uniform, bit for bit those of a uniform
-// dataset, and the trainer measures its train / held-out gap on them.
+// How a query dataset's buffers draw their directions. By default every buffer draws ωi and ωo
+// independently and uniformly on the projected disk, like the held-out pairs. A share of the
+// buffers may be drawn otherwise, always the last ones, so the first buffers stay bit for bit
+// those of a uniform dataset (the trainer measures its train / held-out gap on them):
+// - mirror buffers (the last round(mirrorFraction · K)) reflect ωi about a half vector drawn
+//   from GGX of roughness mirrorRoughness around the macro normal, so a glossy source's
+//   highlight, which uniform pairs hit a few per cent of the time, gets many samples per texel
+//   (a reflection outside the disk keeps the uniform ωo);
+// - grazing buffers (round(grazingFraction · K), before the mirror ones) draw ωi and ωo
+//   uniformly in solid angle over the same cap instead of by projected area, which puts 2.5x
+//   as many directions below 20° of elevation.
+enum class QueryKind { Uniform, Grazing, Mirror };
 struct QueryDirections {
     double mirrorFraction = 0.0;
     double mirrorRoughness = 0.2;
+    double grazingFraction = 0.0;
     int mirrorBuffers(int buffers) const { return int(std::lround(mirrorFraction * buffers)); }
+    int grazingBuffers(int buffers) const { return int(std::lround(grazingFraction * buffers)); }
+    QueryKind kindOf(int buffer, int buffers) const {
+        const int mirrorStart = buffers - mirrorBuffers(buffers), grazingStart = mirrorStart - grazingBuffers(buffers);
+        return buffer >= mirrorStart ? QueryKind::Mirror : buffer >= grazingStart ? QueryKind::Grazing : QueryKind::Uniform;
+    }
 };
 
 inline constexpr double kDefaultMaxDiskRadius = 0.995;  // |xy|² <= 0.99, the authors' disk
@@ -81,9 +92,11 @@ struct Query {
     glm::dvec2 u;
     glm::vec3 wi, wo;
 };
-// mirrorRoughness > 0: a mirror-sampled buffer's query (QueryDirections).
+// A buffer of `kind` (QueryDirections) draws the uniform query first and then changes it.
 Query datasetQuery(uint64_t seed, int level, int buffer, int i, int r, int n, double radius,
-                   double mirrorRoughness = 0.0);
+                   QueryKind kind = QueryKind::Uniform, double mirrorRoughness = 0.2);
+// Uniform in solid angle over the cap |xy| <= radius.
+glm::vec3 sampleCap(double xi0, double xi1, double radius);
 // ωi reflected about the half vector whose slope is drawn from GGX of roughness alpha by (xi0, xi1).
 glm::vec3 reflectAboutGgxHalfVector(glm::vec3 wi, double alpha, double xi0, double xi1);
 

@@ -38,6 +38,9 @@ int main(int argc, char** argv) {
     datasetCommand->add_option("--mirror-roughness", dataset.queryDirections.mirrorRoughness,
                                "queries: GGX roughness of those half vectors")
         ->check(CLI::Range(0.01, 2.0));
+    datasetCommand->add_option("--grazing-fraction", dataset.queryDirections.grazingFraction,
+                               "queries: fraction of buffers drawing ωi and ωo uniformly in solid angle (more low elevations)")
+        ->check(CLI::Range(0.0, 1.0));
     datasetCommand->add_option("--levels", dataset.levels, "queries: levels L")->check(CLI::Range(1, 16));
     datasetCommand->add_option("--sampler", datasetSampler, "sobol (Owen-scrambled low discrepancy) or independent")
         ->check(CLI::IsMember({"independent", "sobol"}));
@@ -88,8 +91,9 @@ int main(int argc, char** argv) {
         bench.sampler = parseSamplerKind(benchSampler);
         render.sampler = parseSamplerKind(renderSampler);
         if (*datasetCommand) {
-            if (dataset.kind == DatasetKind::Images && dataset.queryDirections.mirrorFraction > 0.0)
-                throw std::runtime_error("--mirror-fraction: only for --kind queries (an image's pair is shared by every texel)");
+            if (dataset.kind == DatasetKind::Images &&
+                (dataset.queryDirections.mirrorFraction > 0.0 || dataset.queryDirections.grazingFraction > 0.0))
+                throw std::runtime_error("--mirror-fraction, --grazing-fraction: only for --kind queries");
             const DatasetReport report = makeDataset(dataset);
             std::fprintf(stderr, "wrote %s: %.1f s, %.3g rays, %.2f Mrays/s\n", dataset.out.c_str(), report.seconds,
                          double(report.rays), report.rays / report.seconds * 1e-6);

@@ -11,6 +11,7 @@
 #            instead of the image dataset datasets/NAME
 #   mirror   the query dataset with mirror-sampled directions datasets/NAME_qm (--mirror-fraction
 #            of scripts/make-datasets.sh; docs/dataset-format.md)
+#   grazing  the query dataset with grazing buffers datasets/NAME_qg (--grazing-fraction)
 #   log      the log-space loss (--loss log) instead of the old one (l1; specular mse+l1)
 #   cos      the cosine factored out of the decoder (--cosine-factored)
 #   half     the half vector as a third decoder input (--decoder-inputs wi wo half)
@@ -40,6 +41,7 @@ run_arm() {  # MATERIAL ARM
             base) ;;
             queries) dataset="datasets/${material}_q" ;;
             mirror) dataset="datasets/${material}_qm" ;;
+            grazing) dataset="datasets/${material}_qg" ;;
             log) loss=log ;;
             cos) extra+=(--cosine-factored) ;;
             half) extra+=(--decoder-inputs wi wo half) ;;

@@ -4,6 +4,8 @@
 #   datasets/NAME_q  query dataset: 128 buffers per level, 8 levels at 256² >> s, 40 held-out pairs
 #   datasets/NAME_qm query dataset as NAME_q, half of its ωo mirror-sampled about GGX half vectors of
 #                    roughness 0.2 (glossy sources: their highlights get many samples per texel)
+#   datasets/NAME_qg query dataset as NAME_q, half of its buffers drawing ωi and ωo uniformly in solid
+#                    angle (2.5x as many directions below 20° of elevation)
 #   datasets/NAME    image dataset: 200 training + 40 held-out direction pairs at 256²
 # both with directions on the projected disk of radius 0.995, SPP paths per pixel of the
 # low-discrepancy sampler, one indirect bounce, seed 1. The tool writes DIR.partial and renames
@@ -44,10 +46,11 @@ names=("$@")
 [ ${#names[@]} -gt 0 ] || names=(cliff_q cliff specular_q specular wool_q wool wool_twisted_q wool_twisted cobbles_q)
 for name in "${names[@]}"; do
     if [ "$name" = wool_twisted_wide ]; then images "$name" wool_twisted --max-disk-radius 0.99; continue; fi
-    material=${name%_q}; material=${material%_qm}
+    material=${name%_q}; material=${material%_qm}; material=${material%_qg}
     [ -f "sources/$material.json" ] || { echo "make-datasets: no source sources/$material.json" >&2; exit 1; }
     start=$(date +%s)
     if [ "$name" = "${material}_qm" ]; then queries "$name" "$material" --mirror-fraction 0.5 --mirror-roughness 0.2
+    elif [ "$name" = "${material}_qg" ]; then queries "$name" "$material" --grazing-fraction 0.5
     elif [ "$name" != "$material" ]; then queries "$name" "$material"
     else images "$name" "$material"; fi
     echo "make-datasets: datasets/$name: $(( $(date +%s) - start )) s" >&2

@@ -13,6 +13,31 @@
 
 namespace neumip::train {
 
+// Raw pointers into a Batch's tensors: filling 2^14 samples through data_ptr() calls (five per
+// sample, each with its checks) took a quarter of a training step.
+struct BatchWriter {
+    float *uv, *level, *wi, *wo, *target;
+    void set(int64_t b, int row, int column, int s, const LevelTargets& t, int pair) const {
+        const int R = t.resolution;
+        uv[2 * b] = (float(column) + 0.5f) / float(R);
+        uv[2 * b + 1] = 1.0f - (float(row) + 0.5f) / float(R);  // file rows are top first (docs/conventions.md)
+        level[b] = float(s);                                    // pyramidLevel(σ0 · 2^s) = s
+        const glm::vec3 i = t.wi[pair], o = t.wo[pair];
+        wi[3 * b] = i.x, wi[3 * b + 1] = i.y, wi[3 * b + 2] = i.z;
+        wo[3 * b] = o.x, wo[3 * b + 1] = o.y, wo[3 * b + 2] = o.z;
+        const float* rgb = t.at(pair, s, row, column);
+        target[3 * b] = rgb[0], target[3 * b + 1] = rgb[1], target[3 * b + 2] = rgb[2];
+    }
+    // Sample b from a query dataset's sample v (u, v, ωi, ωo, RGB) at level s.
+    void setQuery(int64_t b, const float* v, int s) const {
+        uv[2 * b] = v[0], uv[2 * b + 1] = v[1];
+        level[b] = float(s);
+        wi[3 * b] = v[2], wi[3 * b + 1] = v[3], wi[3 * b + 2] = v[4];
+        wo[3 * b] = v[5], wo[3 * b + 1] = v[6], wo[3 * b + 2] = v[7];
+        target[3 * b] = v[8], target[3 * b + 1] = v[9], target[3 * b + 2] = v[10];
+    }
+};
+
 // Queries and targets in preallocated tensors, refilled in place (fresh allocations are slow here).
 struct Batch {
     QueryBatch q;
@@ -21,33 +46,14 @@ struct Batch {
         : q{torch::empty({n, 2}), torch::empty({n}), torch::empty({n, 3}), torch::empty({n, 3})},
           target(torch::empty({n, 3})) {}
     int64_t size() const { return target.size(0); }
+    BatchWriter writer() {
+        return {q.uv.data_ptr<float>(), q.level.data_ptr<float>(), q.wi.data_ptr<float>(), q.wo.data_ptr<float>(),
+                target.data_ptr<float>()};
+    }
     void set(int64_t b, int row, int column, int level, const LevelTargets& t, int pair) {
-        const int R = t.resolution;
-        float* uv = q.uv.data_ptr<float>() + 2 * b;
-        uv[0] = (float(column) + 0.5f) / float(R);
-        uv[1] = 1.0f - (float(row) + 0.5f) / float(R);  // file rows are top first (docs/conventions.md)
-        q.level.data_ptr<float>()[b] = float(level);      // pyramidLevel(σ0 · 2^s) = s
-        const glm::vec3 wi = t.wi[pair], wo = t.wo[pair];
-        float* pwi = q.wi.data_ptr<float>() + 3 * b;
-        pwi[0] = wi.x, pwi[1] = wi.y, pwi[2] = wi.z;
-        float* pwo = q.wo.data_ptr<float>() + 3 * b;
-        pwo[0] = wo.x, pwo[1] = wo.y, pwo[2] = wo.z;
-        const float* rgb = t.at(pair, level, row, column);
-        float* out = target.data_ptr<float>() + 3 * b;
-        out[0] = rgb[0], out[1] = rgb[1], out[2] = rgb[2];
+        writer().set(b, row, column, level, t, pair);
     }
-    // Sample b from a query dataset's sample v (u, v, ωi, ωo, RGB) at `level`.
-    void setQuery(int64_t b, const float* v, int level) {
-        float* uv = q.uv.data_ptr<float>() + 2 * b;
-        uv[0] = v[0], uv[1] = v[1];
-        q.level.data_ptr<float>()[b] = float(level);
-        float* pwi = q.wi.data_ptr<float>() + 3 * b;
-        pwi[0] = v[2], pwi[1] = v[3], pwi[2] = v[4];
-        float* pwo = q.wo.data_ptr<float>() + 3 * b;
-        pwo[0] = v[5], pwo[1] = v[6], pwo[2] = v[7];
-        float* out = target.data_ptr<float>() + 3 * b;
-        out[0] = v[8], out[1] = v[9], out[2] = v[10];
-    }
+    void setQuery(int64_t b, const float* v, int level) { writer().setQuery(b, v, level); }
 };
 
 // The level of a training sample from 16 random bits: P(s) proportional to 2^(-decay s) over
@@ -87,22 +93,24 @@ private:
 inline void drawBatch(Batch& batch, const LevelTargets& t, uint64_t seed, int64_t step, const LevelSampler& levels) {
     std::mt19937_64 rng(splitmix64(seed ^ splitmix64(uint64_t(step))));
     const int P = t.pairCount(), R = t.resolution;
+    const BatchWriter out = batch.writer();
     for (int64_t b = 0; b < batch.size(); ++b) {
         const uint64_t x = rng();
         const int pair = int((x >> 32) % uint64_t(P));
         const int level = levels(x);
         const uint64_t y = rng();
-        batch.set(b, int((y >> 32) % uint64_t(R)), int((y & 0xffffffff) % uint64_t(R)), level, t, pair);
+        out.set(b, int((y >> 32) % uint64_t(R)), int((y & 0xffffffff) % uint64_t(R)), level, t, pair);
     }
 }
 
 // The same for a query dataset: a level (LevelSampler), then a sample of that level.
 inline void drawQueryBatch(Batch& batch, const LevelQueries& queries, uint64_t seed, int64_t step, const LevelSampler& levels) {
     std::mt19937_64 rng(splitmix64(seed ^ splitmix64(uint64_t(step))));
+    const BatchWriter out = batch.writer();
     for (int64_t b = 0; b < batch.size(); ++b) {
         const uint64_t x = rng();
         const int level = levels(x);
-        batch.setQuery(b, queries.at(level, int64_t((x >> 16) % uint64_t(queries.count(level)))), level);
+        out.setQuery(b, queries.at(level, int64_t((x >> 16) % uint64_t(queries.count(level)))), level);
     }
 }
 

@@ -74,6 +74,23 @@ void runBenchmark(const TrainOptions& options, int steps, bool keepMemory) {
                 m.channels, m.offset ? "on" : "off", m.offsetChannels, m.layers, m.offsetWidth(), m.layers, m.hidden);
     if (m.offset) phase("curriculum (offset blur on)", true);
     phase(m.offset ? "after curriculum" : "no offset", false);
+
+    // Drawing a batch from a query dataset of the shipped size (128 buffers per level): random
+    // reads over ~0.5 GB, which the image-kind draw above does not show.
+    LevelQueries queries;
+    for (int s = 0; s < m.levels; ++s) {
+        std::vector<float> level(size_t(128) * (m.resolution >> s) * (m.resolution >> s) * kQueryValues);
+        for (float& v : level) v = unit(rng);
+        queries.perLevel.push_back(std::move(level));
+    }
+    std::vector<double> draw;
+    for (int k = 0; k < steps + 2; ++k) {
+        const auto start = std::chrono::steady_clock::now();
+        drawQueryBatch(batch, queries, options.seed, k, levels);
+        if (k >= 2) draw.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    }
+    std::printf("%-28s batch %d: median %.2f ms (min %.2f)\n", "draw from queries", options.batch, median(draw),
+                *std::min_element(draw.begin(), draw.end()));
 }
 
 }  // namespace neumip::train

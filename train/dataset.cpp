@@ -87,7 +87,8 @@ Dataset readDataset(const std::filesystem::path& folder) {
                        "sampler", "directions", "max_disk_radius", "height_scale", "pairs"});
     else
         root.onlyKeys({"format", "version", "kind", "source", "name", "resolution", "base_radius", "spp", "bounces", "seed",
-                       "sampler", "directions", "max_disk_radius", "mirror_fraction", "mirror_roughness", "mirror_buffers", "height_scale", "pairs",
+                       "sampler", "directions", "max_disk_radius", "mirror_fraction", "mirror_roughness", "mirror_buffers", "grazing_fraction", "grazing_buffers",
+                       "height_scale", "pairs",
                        "levels", "buffers", "queries"});
     dataset.folder = std::filesystem::absolute(folder);
     dataset.name = root.has("name") ? root["name"].string() : folder.filename().string();
@@ -125,12 +126,17 @@ Dataset readDataset(const std::filesystem::path& folder) {
     const JsonField buffers = root["buffers"];
     if (!buffers.value().is_number_integer() || buffers.integer() < 1) buffers.fail("must be a positive integer");
     dataset.buffers = buffers.integer();
-    if (root.has("mirror_buffers")) {
-        const JsonField mirror = root["mirror_buffers"];
-        if (!mirror.value().is_number_integer() || mirror.integer() < 0 || mirror.integer() >= dataset.buffers)
-            mirror.fail(fmt::format("must be an integer 0 .. {} (buffers - 1)", dataset.buffers - 1));
-        dataset.mirrorBuffers = mirror.integer();
+    // The trailing buffers not drawn like the held-out pairs (docs/dataset-format.md).
+    int biased = 0;
+    for (const char* key : {"grazing_buffers", "mirror_buffers"}) {
+        if (!root.has(key)) continue;
+        const JsonField field = root[key];
+        if (!field.value().is_number_integer() || field.integer() < 0 || biased + field.integer() >= dataset.buffers)
+            field.fail(fmt::format("must be an integer 0 .. {} (buffers - 1 - the other non-uniform buffers)",
+                                   dataset.buffers - 1 - biased));
+        biased += field.integer();
     }
+    dataset.nonUniformBuffers = biased;
     const JsonField levels = root["levels"];
     if (!levels.value().is_number_integer() || levels.integer() < 1 || (dataset.resolution >> (levels.integer() - 1)) < 1)
         levels.fail(fmt::format("must be 1 .. {} for resolution {}", int(std::log2(dataset.resolution)) + 1, dataset.resolution));
@@ -213,7 +219,7 @@ DatasetTargets buildTargets(const Dataset& dataset, int levels, int threads, con
             throw DatasetError(fmt::format("{}: has query files for {} levels, {} were asked for",
                                            (dataset.folder / "dataset.json").string(), dataset.queries.size(), levels));
         for (int s = 0; s < levels; ++s) targets.queries.perLevel.push_back(readQueries(dataset.queries[s], dataset.buffers));
-        targets.queries.uniformShare = double(dataset.buffers - dataset.mirrorBuffers) / dataset.buffers;
+        targets.queries.uniformShare = double(dataset.buffers - dataset.nonUniformBuffers) / dataset.buffers;
     }
     return targets;
 }

@@ -48,7 +48,7 @@ struct Dataset {
     float baseRadius = 0.5f;  // σ0, texels
     std::vector<DirectionPair> pairs;  // queries kind: the held-out pairs only
     int buffers = 0;                   // queries kind: K buffers per level
-    int mirrorBuffers = 0;             // queries kind: the last ones, mirror-sampled (not uniform)
+    int nonUniformBuffers = 0;         // queries kind: the last ones, mirror- or grazing-sampled
     std::vector<QueryFile> queries;    // queries kind: one per level, level order
 };
 

@@ -115,8 +115,9 @@ LevelErrors errorsOnPairs(NeuMipModel& model, const LevelTargets& v, int maxPair
     Batch b(int64_t(R) * R);
     for (int pair = 0; pair < std::min(maxPairs, v.pairCount()); ++pair)
         for (int s = 0; s < L; ++s) {
+            const BatchWriter out = b.writer();
             for (int r = 0; r < R; ++r)
-                for (int i = 0; i < R; ++i) b.set(int64_t(r) * R + i, r, i, s, v, pair);
+                for (int i = 0; i < R; ++i) out.set(int64_t(r) * R + i, r, i, s, v, pair);
             errors.add(model, b);
         }
     return errors;
@@ -135,7 +136,8 @@ LevelErrors errorsOnTrainingData(NeuMipModel& model, const DatasetTargets& targe
         const int64_t n = std::min(targets.queries.uniformCount(s), int64_t(pairs) * R * R);
         for (int64_t start = 0; start < n; start += chunk) {
             Batch batch(std::min(chunk, n - start));
-            for (int64_t k = 0; k < batch.size(); ++k) batch.setQuery(k, targets.queries.at(s, start + k), s);
+            const BatchWriter out = batch.writer();
+            for (int64_t k = 0; k < batch.size(); ++k) out.setQuery(k, targets.queries.at(s, start + k), s);
             errors.add(model, batch);
         }
     }
@@ -256,8 +258,8 @@ TrainResult train(const TrainOptions& optionsIn) {
                     dataset.pairs.size(), dataset.resolution, dataset.resolution, dataset.baseRadius, L));
     const DatasetTargets targets = buildTargets(dataset, L, std::max(1, o.threads), circulantPeriodicBlur);
     if (targets.hasQueries())
-        say(fmt::format("targets ready in {:.1f} s: {} query buffers per level ({} mirror-sampled), {} validation pairs",
-                        secondsSince(prepStart), dataset.buffers, dataset.mirrorBuffers, targets.validation.pairCount()));
+        say(fmt::format("targets ready in {:.1f} s: {} query buffers per level ({} not uniform), {} validation pairs",
+                        secondsSince(prepStart), dataset.buffers, dataset.nonUniformBuffers, targets.validation.pairCount()));
     else
         say(fmt::format("targets ready in {:.1f} s: {} train, {} validation pairs", secondsSince(prepStart),
                         targets.train.pairCount(), targets.validation.pairCount()));

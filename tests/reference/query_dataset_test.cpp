@@ -166,7 +166,7 @@ TEST(QueryDataset, MirrorMixtureDirections) {
     for (int r = 0; r < n; ++r)
         for (int i = 0; i < n; ++i) {
             const Query plain = datasetQuery(7, 0, 1, i, r, n, radius);
-            const Query mixed = datasetQuery(7, 0, 1, i, r, n, radius, 0.2);
+            const Query mixed = datasetQuery(7, 0, 1, i, r, n, radius, QueryKind::Mirror, 0.2);
             EXPECT_EQ(mixed.wi, plain.wi);
             EXPECT_EQ(mixed.u, plain.u);
             EXPECT_GT(mixed.wo.z, 0.0f);
@@ -179,6 +179,33 @@ TEST(QueryDataset, MirrorMixtureDirections) {
     EXPECT_LT(uniformShare, 0.12);
     EXPECT_GT(mixtureShare, 0.42);
     EXPECT_LT(mixtureShare, 0.60);
+}
+
+// Grazing buffers: uniform in solid angle over the cap, so the share of directions below 20° of
+// elevation (z < sin 20°) is (sin 20° − z_min) / (1 − z_min) ≈ 0.27 instead of the projected
+// disk's (radius² − cos² 20°) / radius² ≈ 0.108; ωi as well as ωo; all on the disk.
+TEST(QueryDataset, GrazingBuffersFavourLowElevations) {
+    const double radius = kDefaultMaxDiskRadius, low = std::sin(20.0 * M_PI / 180.0);
+    int uniformLow = 0, grazingLow = 0, grazingLowLight = 0;
+    const int n = 128;
+    for (int r = 0; r < n; ++r)
+        for (int i = 0; i < n; ++i) {
+            const Query plain = datasetQuery(7, 0, 1, i, r, n, radius);
+            const Query grazing = datasetQuery(7, 0, 1, i, r, n, radius, QueryKind::Grazing);
+            EXPECT_EQ(grazing.u, plain.u);
+            for (const glm::vec3& w : {grazing.wi, grazing.wo}) {
+                EXPECT_GT(w.z, 0.0f);
+                EXPECT_LE(std::hypot(w.x, w.y), radius + 1e-6);
+                EXPECT_NEAR(glm::length(w), 1.0f, 1e-5f);
+            }
+            uniformLow += plain.wo.z < low;
+            grazingLow += grazing.wo.z < low;
+            grazingLowLight += grazing.wi.z < low;
+        }
+    const double zMin = std::sqrt(1.0 - radius * radius), expected = (low - zMin) / (1.0 - zMin);
+    EXPECT_NEAR(double(uniformLow) / (n * n), (radius * radius - (1.0 - low * low)) / (radius * radius), 0.015);
+    EXPECT_NEAR(double(grazingLow) / (n * n), expected, 0.015);
+    EXPECT_NEAR(double(grazingLowLight) / (n * n), expected, 0.015);
 }
 
 TEST(QueryDataset, MirrorMixtureIsRecorded) {

@@ -31,7 +31,9 @@ TEST(LevelSampler, DecayGivesEachLevelItsShare) {
             const double expected = std::exp2(-decay * s) / total;
             EXPECT_NEAR(count[size_t(s)] / 65536.0, expected, 1.0 / 65536.0) << "level " << s;
             EXPECT_DOUBLE_EQ(sampler.probability(s), count[size_t(s)] / 65536.0) << "level " << s;
-            if (s > 0) EXPECT_LT(count[size_t(s)], count[size_t(s - 1)]) << "level " << s;
+            if (s > 0) {
+                EXPECT_LT(count[size_t(s)], count[size_t(s - 1)]) << "level " << s;
+            }
             sum += sampler.probability(s);
         }
         EXPECT_DOUBLE_EQ(sum, 1.0);

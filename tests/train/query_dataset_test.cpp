@@ -121,6 +121,7 @@ TEST(QueryDataset, WrongSizeAndMissingFieldsAreRefused) {
     withJson([](auto& j) { j["queries"].erase(2); }, "one file per level");
     withJson([](auto& j) { j["kind"] = "rays"; }, "\"kind\"");
     withJson([](auto& j) { j["mirror_buffers"] = 2; }, "field \"mirror_buffers\": must be an integer 0 .. 1");
+    withJson([](auto& j) { j["grazing_buffers"] = 1, j["mirror_buffers"] = 1; }, "field \"mirror_buffers\": must be an integer 0 .. 0");
     std::ofstream(dir / "dataset.json") << good.dump();
     // A file of the wrong height: 3 buffers where the index says 2.
     Image wrong(8, 24, kQueryValues, 0.5f);
@@ -142,7 +143,7 @@ TEST(QueryDataset, MirrorBuffersAreTrainedButNotMeasured) {
     doc["mirror_buffers"] = 1;
     std::ofstream(dir / "dataset.json") << doc.dump();
     const Dataset d = readDataset(dir);
-    EXPECT_EQ(d.mirrorBuffers, 1);
+    EXPECT_EQ(d.nonUniformBuffers, 1);
     const DatasetTargets t = buildTargets(d, 3, 1);
     for (int s = 0; s < 3; ++s) {
         EXPECT_EQ(t.queries.count(s), 2 * (8 >> s) * (8 >> s));
