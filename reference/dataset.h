@@ -61,7 +61,7 @@ struct DatasetOptions {
     int threads = 1;
     double baseRadius = 0.5;        // σ0, texels
     double maxDiskRadius = kDefaultMaxDiskRadius;
-    QueryDirections queryDirections;  // queries: how ωo is drawn given ωi
+    QueryDirections queryDirections;  // queries: which buffers draw their directions otherwise
     SamplerKind sampler = SamplerKind::Sobol;
     bool progress = true;
     // Called after each file is written (tests make a run fail part way with it).
@@ -94,7 +94,7 @@ struct Query {
 };
 // A buffer of `kind` (QueryDirections) draws the uniform query first and then changes it.
 Query datasetQuery(uint64_t seed, int level, int buffer, int i, int r, int n, double radius,
-                   QueryKind kind = QueryKind::Uniform, double mirrorRoughness = 0.2);
+                   QueryKind kind = QueryKind::Uniform, double mirrorRoughness = QueryDirections{}.mirrorRoughness);
 // Uniform in solid angle over the cap |xy| <= radius.
 glm::vec3 sampleCap(double xi0, double xi1, double radius);
 // ωi reflected about the half vector whose slope is drawn from GGX of roughness alpha by (xi0, xi1).

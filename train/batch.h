@@ -50,10 +50,6 @@ struct Batch {
         return {q.uv.data_ptr<float>(), q.level.data_ptr<float>(), q.wi.data_ptr<float>(), q.wo.data_ptr<float>(),
                 target.data_ptr<float>()};
     }
-    void set(int64_t b, int row, int column, int level, const LevelTargets& t, int pair) {
-        writer().set(b, row, column, level, t, pair);
-    }
-    void setQuery(int64_t b, const float* v, int level) { writer().setQuery(b, v, level); }
 };
 
 // The level of a training sample from 16 random bits: P(s) proportional to 2^(-decay s) over

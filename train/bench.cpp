@@ -76,13 +76,10 @@ void runBenchmark(const TrainOptions& options, int steps, bool keepMemory) {
     phase(m.offset ? "after curriculum" : "no offset", false);
 
     // Drawing a batch from a query dataset of the shipped size (128 buffers per level): random
-    // reads over ~0.5 GB, which the image-kind draw above does not show.
+    // reads over ~0.5 GB, which the image-kind draw above does not show (the values do not matter).
     LevelQueries queries;
-    for (int s = 0; s < m.levels; ++s) {
-        std::vector<float> level(size_t(128) * (m.resolution >> s) * (m.resolution >> s) * kQueryValues);
-        for (float& v : level) v = unit(rng);
-        queries.perLevel.push_back(std::move(level));
-    }
+    for (int s = 0; s < m.levels; ++s)
+        queries.perLevel.emplace_back(size_t(128) * (m.resolution >> s) * (m.resolution >> s) * kQueryValues, 0.5f);
     std::vector<double> draw;
     for (int k = 0; k < steps + 2; ++k) {
         const auto start = std::chrono::steady_clock::now();

@@ -219,7 +219,8 @@ DatasetTargets buildTargets(const Dataset& dataset, int levels, int threads, con
             throw DatasetError(fmt::format("{}: has query files for {} levels, {} were asked for",
                                            (dataset.folder / "dataset.json").string(), dataset.queries.size(), levels));
         for (int s = 0; s < levels; ++s) targets.queries.perLevel.push_back(readQueries(dataset.queries[s], dataset.buffers));
-        targets.queries.uniformShare = double(dataset.buffers - dataset.nonUniformBuffers) / dataset.buffers;
+        targets.queries.buffers = dataset.buffers;
+        targets.queries.uniformBuffers = dataset.buffers - dataset.nonUniformBuffers;
     }
     return targets;
 }

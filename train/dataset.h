@@ -1,5 +1,4 @@
 #pragma once
-#include <cmath>
 // A reference dataset (docs/dataset-format.md) and the level targets the trainer fits: for each
 // direction pair and pyramid level s, the σ0 image blurred to σ_s = σ0 · 2^s (docs/conventions.md,
 // "Dataset levels").
@@ -73,11 +72,13 @@ struct LevelTargets {
 inline constexpr int kQueryValues = kQueryChannels;
 struct LevelQueries {
     std::vector<std::vector<float>> perLevel;
-    double uniformShare = 1.0;  // the leading share of each level drawn like the held-out pairs
+    // Each level holds `buffers` buffers of equal size; the first `uniformBuffers` are drawn like
+    // the held-out pairs (the others are mirror- or grazing-sampled).
+    int buffers = 1, uniformBuffers = 1;
     int levels() const { return int(perLevel.size()); }
     int64_t count(int level) const { return int64_t(perLevel[level].size() / kQueryValues); }
     const float* at(int level, int64_t k) const { return &perLevel[level][size_t(k) * kQueryValues]; }
-    int64_t uniformCount(int level) const { return int64_t(std::llround(double(count(level)) * uniformShare)); }
+    int64_t uniformCount(int level) const { return count(level) / buffers * uniformBuffers; }
 };
 
 struct DatasetTargets {

@@ -92,10 +92,11 @@ WatchedSet makeWatchedSet(const LevelTargets& v, int perLevel, uint64_t seed) {
     const int64_t total = int64_t(perLevel) * v.levels, chunk = 1 << 16;
     for (int64_t start = 0; start < total; start += chunk) {
         Batch b(std::min(chunk, total - start));
+        const BatchWriter out = b.writer();
         for (int64_t k = 0; k < b.size(); ++k) {
             const int level = int((start + k) / perLevel);
             const int pair = int(rng() % uint64_t(v.pairCount()));
-            b.set(k, int(rng() % uint64_t(v.resolution)), int(rng() % uint64_t(v.resolution)), level, v, pair);
+            out.set(k, int(rng() % uint64_t(v.resolution)), int(rng() % uint64_t(v.resolution)), level, v, pair);
         }
         w.chunks.push_back(std::move(b));
     }
@@ -126,7 +127,8 @@ LevelErrors errorsOnPairs(NeuMipModel& model, const LevelTargets& v, int maxPair
 // The error on training data measured like the held-out one: as many samples per level as
 // `pairs` held-out images have (the first ones of a query dataset's levels, or the first
 // `pairs` training images), so the train / held-out gap says how much the model overfits. A
-// query dataset's mirror-sampled buffers are left out: they are not drawn like the held-out pairs.
+// query dataset's mirror- and grazing-sampled buffers are left out: they are not drawn like the
+// held-out pairs.
 LevelErrors errorsOnTrainingData(NeuMipModel& model, const DatasetTargets& targets, int pairs) {
     if (!targets.hasQueries()) return errorsOnPairs(model, targets.train, pairs);
     const int L = targets.queries.levels(), R = targets.validation.resolution;
