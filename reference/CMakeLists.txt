@@ -16,9 +16,10 @@ add_library(neumip_reference_lib STATIC
   sampler.cpp
   dataset.cpp
   benchmark.cpp
-  scene_render.cpp)
+  scene_render.cpp
+  surface_features.cpp)
 target_include_directories(neumip_reference_lib PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(neumip_reference_lib PUBLIC neumip_imaging neumip_scene embree nlohmann_json::nlohmann_json glm::glm Threads::Threads PRIVATE neumip_json)
+target_link_libraries(neumip_reference_lib PUBLIC neumip_imaging neumip_material neumip_scene embree nlohmann_json::nlohmann_json glm::glm Threads::Threads PRIVATE neumip_json)
 
 add_executable(neumip-reference main.cpp)
 target_link_libraries(neumip-reference PRIVATE neumip_reference_lib CLI11::CLI11)

@@ -1,6 +1,7 @@
 // neumip-reference: ground truth for NeuMIP materials (docs/reference.md).
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <stdexcept>
 #include <thread>
 
@@ -10,6 +11,8 @@
 #include "reference/dataset.h"
 #include "reference/scene_render.h"
 #include "reference/source.h"
+#include "reference/surface_features.h"
+#include "material/texture_io.h"
 
 int main(int argc, char** argv) {
     using namespace neumip::reference;
@@ -84,6 +87,18 @@ int main(int argc, char** argv) {
     std::string renderSampler = "sobol";
     renderCommand->add_option("--sampler", renderSampler, "sobol or independent")->check(CLI::IsMember({"independent", "sobol"}));
 
+    SurfaceFeatureOptions features;
+    std::string featuresSource, featuresOut;
+    auto* featuresCommand = app.add_subcommand(
+        "features", "height, normal, albedo and visibility per texel seen from above: starting latents for neumip-train --init-features");
+    featuresCommand->add_option("source", featuresSource, "material source .json")->required();
+    featuresCommand->add_option("--out", featuresOut, "output MIP-mapped .exr")->required();
+    featuresCommand->add_option("--resolution", features.resolution, "texels per period (the dataset's)")->check(CLI::Range(1, 8192));
+    featuresCommand->add_option("--samples", features.samplesPerAxis, "sub-texel positions per axis")->check(CLI::Range(1, 64));
+    featuresCommand->add_option("--visibility-rays", features.visibilityRays, "rays per position for the visibility")
+        ->check(CLI::Range(0, 4096));
+    featuresCommand->add_option("--threads", features.threads, "worker threads")->check(CLI::Range(1, 256));
+
     CLI11_PARSE(app, argc, argv);
     try {
         dataset.kind = datasetKind == "queries" ? DatasetKind::Queries : DatasetKind::Images;
@@ -103,6 +118,14 @@ int main(int argc, char** argv) {
             runVariance(variance);
         } else if (*renderCommand) {
             renderScene(render);
+        } else if (*featuresCommand) {
+            const neumip::Texture texture = surfaceFeatures(loadSource(featuresSource), features);
+            // Written beside and renamed, so a failed run leaves no half-written file.
+            const std::string partial = featuresOut + ".partial.exr";
+            neumip::writeMipmappedExr(partial, {texture}, "f", false);
+            std::filesystem::rename(partial, featuresOut);
+            std::fprintf(stderr, "wrote %s: %dx%d, %d features\n", featuresOut.c_str(), texture.size, texture.size,
+                         texture.channels);
         }
     } catch (const std::exception& e) {
         std::fprintf(stderr, "neumip-reference: error: %s\n", e.what());

@@ -18,6 +18,8 @@
 #   pyr      the authors' blur curriculum on every pyramid level (--pyramid-curriculum)
 #   lr10 ... the latents' learning rate 10x (or N x) the networks' (--latent-lr-scale N)
 #   c12, h16, o12 ...  other latent channels / network widths / offset network width (--offset-hidden)
+#   feat     latents started from the source's mesostructure features (--init-features
+#            datasets/features/NAME.exr, made by neumip-reference features when missing)
 #   d1, d2 ...  level sampling: P(level s) ~ 2^(-N s) (--level-decay N) instead of uniform
 # Results: out/ab/MATERIAL_ARM.neumip (material, training log .csv beside it).
 # Environment: BUILD (default build-train).
@@ -32,6 +34,17 @@ while [ $# -gt 0 ] && [ "$1" != -- ]; do arms+=("$1"); shift; done
 [ ${#materials[@]} -gt 0 ] || materials=(specular wool_twisted)
 [ ${#arms[@]} -ge 2 ] || { echo "usage: $0 MINUTES ARM ARM [ARM ...] [-- MATERIAL ...]" >&2; exit 2; }
 mkdir -p out/ab
+
+features_of() {  # MATERIAL: datasets/features/MATERIAL.exr, made from the dataset's source when missing
+    local file="datasets/features/$1.exr"
+    if [ ! -f "$file" ]; then
+        local source
+        source=$(/usr/bin/python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["source"])' "datasets/$1_q/dataset.json")
+        mkdir -p datasets/features
+        "$BUILD/reference/neumip-reference" features "$source" --out "$file" --threads 2 >&2
+    fi
+    echo "$file"
+}
 
 run_arm() {  # MATERIAL ARM
     local material=$1 arm=$2 dataset="datasets/$1" loss=l1 extra=()
@@ -51,6 +64,7 @@ run_arm() {  # MATERIAL ARM
             h[0-9]*) extra+=(--hidden "${option#h}") ;;
             o[0-9]*) extra+=(--offset-hidden "${option#o}") ;;
             d[0-9]*) extra+=(--level-decay "${option#d}") ;;
+            feat) extra+=(--init-features "$(features_of "$material")") ;;
             *) echo "unknown recipe option $option" >&2; return 2 ;;
         esac
     done

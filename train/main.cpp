@@ -52,6 +52,10 @@ int main(int argc, char** argv) {
         ->capture_default_str()->check(CLI::IsMember({"wi", "wo", "half"}));
     app.add_option("--latent-lr-scale", o.latentLearningRateScale, "latent textures' learning rate / the networks'")
         ->capture_default_str()->check(CLI::PositiveNumber);
+    app.add_option("--init-features", o.initFeatures,
+                   "start the latents from this MIP-mapped EXR of mesostructure features (neumip-reference features)");
+    app.add_option("--init-feature-scale", o.initFeatureScale, "standard deviation of each started feature channel")
+        ->capture_default_str()->check(CLI::PositiveNumber);
     app.add_flag("--pyramid-curriculum", o.pyramidCurriculum,
                  "blur the pyramid levels too during the curriculum (sigma / 2^level)");
     app.add_flag("--cosine-factored", o.model.decoderLayout.cosineFactored,

@@ -169,6 +169,44 @@ std::vector<torch::Tensor> NeuMipModel::networkParameters() {
     return out;
 }
 
+void NeuMipModel::startFromFeatures(const std::vector<Texture>& chain, double scale, const std::string& what) {
+    const int R = options_.resolution;
+    if (chain.empty() || chain[0].size != R)
+        throw std::runtime_error(fmt::format("{}: level 0 is {} texels wide, the model's resolution is {}", what,
+                                             chain.empty() ? 0 : chain[0].size, R));
+    if (int(chain.size()) < options_.levels)
+        throw std::runtime_error(fmt::format("{}: {} MIP levels, the model has {}", what, chain.size(), options_.levels));
+    const int C = chain[0].channels;
+    for (size_t s = 0; s < chain.size(); ++s) {
+        if (chain[s].size != (R >> s) || chain[s].channels != C)
+            throw std::runtime_error(fmt::format("{}: MIP level {} is {}x{}x{}, expected {}x{}x{}", what, s, chain[s].size,
+                                                 chain[s].size, chain[s].channels, R >> s, R >> s, C));
+        for (float v : chain[s].texels)
+            if (!std::isfinite(v)) throw std::runtime_error(fmt::format("{}: MIP level {} holds a non-finite value", what, s));
+    }
+    std::vector<double> mean(C, 0.0), deviation(C, 0.0);
+    const size_t texels = size_t(R) * R;
+    for (size_t t = 0; t < texels; ++t)
+        for (int c = 0; c < C; ++c) mean[c] += chain[0].texels[t * C + c];
+    for (int c = 0; c < C; ++c) mean[c] /= double(texels);
+    for (size_t t = 0; t < texels; ++t)
+        for (int c = 0; c < C; ++c) deviation[c] += std::pow(chain[0].texels[t * C + c] - mean[c], 2);
+    for (int c = 0; c < C; ++c) deviation[c] = std::sqrt(deviation[c] / double(texels));
+
+    torch::NoGradGuard guard;
+    auto fill = [&](torch::Tensor& target, const Texture& level) {
+        auto a = target.accessor<float, 2>();
+        const int channels = std::min<int>(C, int(target.size(1)));
+        for (int c = 0; c < channels; ++c) {
+            if (deviation[c] < 0.01) continue;  // (nearly) constant: no information, keep the initialisation
+            const double k = scale / deviation[c];
+            for (int64_t t = 0; t < target.size(0); ++t) a[t][c] = float((level.texels[size_t(t) * C + c] - mean[c]) * k);
+        }
+    };
+    for (int s = 0; s < options_.levels; ++s) fill(pyramid_[s], chain[s]);
+    if (options_.offset) fill(offsetTexture_, chain[0]);
+}
+
 void NeuMipModel::freezeOffsetTexture() {
     if (!options_.offset || frozen_) return;
     {

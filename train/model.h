@@ -38,6 +38,13 @@ public:
     // groups with their own learning rates.
     std::vector<torch::Tensor> latentParameters();
     std::vector<torch::Tensor> networkParameters();
+    // Starts the latents from per-texel features of the mesostructure (`chain`: level 0 at the
+    // model's resolution and its box-filtered MIP levels, e.g. neumip-reference features). Each
+    // feature channel is standardised by its level-0 mean and deviation (scaled to `scale`) and
+    // copied into the same channel of every pyramid level and of T_off; a channel whose deviation
+    // is under 0.01 (constant within noise: copper's albedo), or beyond the features' count, keeps its initialisation. Throws on a chain that
+    // does not fit the model or holds a non-finite value, naming `what`.
+    void startFromFeatures(const std::vector<Texture>& chain, double scale, const std::string& what);
     // Bakes the current blur into T_off and stops training it.
     void freezeOffsetTexture();
     bool offsetFrozen() const { return frozen_; }

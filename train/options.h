@@ -62,6 +62,10 @@ struct TrainOptions {
     // Level sampling: P(level s) proportional to 2^(-levelDecay s); 0: uniform over the levels.
     double levelDecay = 0.0;
     double initStddev = 0.1;          // pyramid latents ~ N(0, initStddev²); offset texture zeros
+    // Optional MIP-mapped EXR of per-texel mesostructure features (neumip-reference features):
+    // the latents start from them instead of noise (NeuMipModel::startFromFeatures).
+    std::filesystem::path initFeatures;
+    double initFeatureScale = 1.0;    // the standard deviation each feature channel starts with
     double maxMinutes = 0;            // > 0: stop (and export) when training time reaches this
     double validateEverySeconds = 15;
     double checkpointEverySeconds = 60;

@@ -14,6 +14,7 @@
 #include <torch/torch.h>
 
 #include "material/material.h"
+#include "material/texture_io.h"
 #include "train/batch.h"
 #include "train/checkpoint.h"
 #include "train/dataset.h"
@@ -163,11 +164,12 @@ std::string runConfig(const TrainOptions& o, const Dataset& d) {
     return fmt::format(
         "dataset={} R={} L={} c={} offset={} c_off={} L_off={} hidden={} offset_hidden={} layers={} iterations={} batch={} lr={} "
         "final_lr={} decay={} loss={} seed={} blur={}..{} curriculum={} init={} decoder_inputs={} cosine_factored={} "
-        "latent_lr_scale={} pyramid_curriculum={} level_decay={}",
+        "latent_lr_scale={} pyramid_curriculum={} level_decay={} init_features={} init_feature_scale={}",
         d.folder.string(), m.resolution, m.levels, m.channels, m.offset, m.offsetChannels, m.offsetLevels, m.hidden,
         m.offsetWidth(), m.layers, o.iterations, o.batch, o.learningRate, o.finalLearningRate, o.decayFraction, lossName(o.loss), o.seed,
         o.blurStart, o.blurEnd, o.curriculumFraction, o.initStddev, decoderInputsName(m.decoderLayout),
-        m.decoderLayout.cosineFactored, o.latentLearningRateScale, o.pyramidCurriculum, o.levelDecay);
+        m.decoderLayout.cosineFactored, o.latentLearningRateScale, o.pyramidCurriculum, o.levelDecay, o.initFeatures.string(),
+        o.initFeatureScale);
 }
 
 // Schedules, as functions of the run's progress f in [0, 1]: the step fraction, or with
@@ -267,6 +269,10 @@ TrainResult train(const TrainOptions& optionsIn) {
                         targets.train.pairCount(), targets.validation.pairCount()));
 
     NeuMipModel model(o.model, o.seed, o.initStddev);
+    if (!o.initFeatures.empty()) {
+        const std::string what = o.initFeatures.string();
+        model.startFromFeatures(readMipmappedExr(o.initFeatures), o.initFeatureScale, what);
+    }
     torch::optim::Adam adam = makeOptimizer(model, o.learningRate);
     const std::string config = runConfig(o, dataset);
     CheckpointState state;
@@ -455,6 +461,8 @@ TrainResult train(const TrainOptions& optionsIn) {
     t["latent_learning_rate_scale"] = o.latentLearningRateScale;
     t["pyramid_curriculum"] = o.pyramidCurriculum;
     t["level_decay"] = o.levelDecay;
+    if (!o.initFeatures.empty())
+        t["init_features"] = {{"file", o.initFeatures.string()}, {"scale", o.initFeatureScale}};
     if (o.model.offset)
         t["curriculum"] = {{"offset_blur_start_texels", o.blurStart},
                            {"offset_blur_end_texels", o.blurEnd},

@@ -1,5 +1,5 @@
 # Tests of the reference renderer (each a few seconds at tiny resolutions).
-foreach(name shading_test shadow_test periodicity_test footprint_blur_test determinism_test source_errors_test scene_render_test sampler_test query_dataset_test sphere_render_test)
+foreach(name shading_test shadow_test periodicity_test footprint_blur_test determinism_test source_errors_test scene_render_test sampler_test query_dataset_test sphere_render_test surface_features_test)
   add_executable(reference_${name} ${name}.cpp)
   target_link_libraries(reference_${name} PRIVATE neumip_reference_lib GTest::gtest_main)
   gtest_discover_tests(reference_${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS reference)
