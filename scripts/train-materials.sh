@@ -8,7 +8,8 @@
 # Environment: BUILD (build folder holding train/neumip-train, default build-train), THREADS
 # (default 1: measured faster than 2 on this machine, docs/training.md), PARALLEL=1 (train all
 # at once, one thread each, each with its log in out/train-NAME.log: on a 2-core machine every
-# run then gets the same share, and the budgets are training-time budgets), HIDDEN (network
+# run then gets the same share, and the budgets are training-time budgets; JOBS=N: at most N
+# at a time, the next starting when one ends), HIDDEN (network
 # width, default 20; specular 25), OFFSET_HIDDEN (the offset network's width, default 16;
 # specular 25), RECIPE (default "--loss log --cosine-factored --pyramid-curriculum --level-decay 1"), MINUTES_ALL (one budget
 # for all).
@@ -22,7 +23,8 @@ TRAIN="$BUILD/train/neumip-train"
 # recipe the A/B of docs/training.md ("Recipe A/B") chose: query datasets (NAME_q), the
 # log-space loss, the cosine factored out of the decoder, the blur curriculum on every pyramid
 # level, level sampling P(s) ~ 2^-s ("Level sampling"); specular on its mirror-sampled query
-# dataset (NAME_qm, "Mirror-sampled queries"). Width 20 (docs/training.md, "Network
+# dataset (NAME_qm, "Mirror-sampled queries"), wool on its query dataset with grazing buffers
+# (NAME_qg, "Grazing buffers"). Width 20 (docs/training.md, "Network
 # width"): within 0.1 dB of width 25 at level 0 on cliff, wool and wool_twisted, for 67 % of the
 # multiply-adds; specular keeps 25 (width 16 lost 0.73 dB there).
 HIDDEN=${HIDDEN:-20}
@@ -33,7 +35,7 @@ COMMON="--resolution 256 --base-radius 0.5 --levels 8 --seed 1 --threads $THREAD
 COMMON+=" --iterations 1000000 --batch 16384 --lr 3e-3 --final-lr 3e-4"
 RECIPE=${RECIPE:---loss log --cosine-factored --pyramid-curriculum --level-decay 1}
 
-declare -A DATASET=([cliff]=cliff_q [specular]=specular_qm [wool]=wool_q [wool_twisted]=wool_twisted_q
+declare -A DATASET=([cliff]=cliff_q [specular]=specular_qm [wool]=wool_qg [wool_twisted]=wool_twisted_q
                     [wool_twisted_nooffset]=wool_twisted_q [cobbles]=cobbles_q)
 # specular trains on its mirror-sampled query dataset (docs/training.md, "Mirror-sampled queries").
 declare -A EXTRA=([cliff]="$RECIPE" [specular]="$RECIPE" [wool]="$RECIPE"
@@ -91,10 +93,13 @@ for name in "${names[@]}"; do
   [ -n "${DATASET[$name]+x}" ] || { echo "unknown material $name" >&2; exit 2; }
 done
 if [ -n "${PARALLEL:-}" ]; then
-  pids=()
-  for name in "${names[@]}"; do train_one "$name" > "out/train-$name.log" 2>&1 & pids+=($!); done
   status=0
-  for pid in "${pids[@]}"; do wait "$pid" || status=1; done
+  reap() { local rc=0; wait -n || rc=$?; [ $rc -eq 0 ] || [ $rc -eq 127 ] || status=1; }  # 127: none was left
+  for name in "${names[@]}"; do
+    if [ -n "${JOBS:-}" ] && [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; then reap; fi
+    train_one "$name" > "out/train-$name.log" 2>&1 &
+  done
+  while [ "$(jobs -rp | wc -l)" -gt 0 ]; do reap; done
   for name in "${names[@]}"; do grep -v '^\[' "out/train-$name.log" | tail -2; done
   exit $status
 fi
