@@ -122,8 +122,13 @@ int main(int argc, char** argv) {
             const neumip::Texture texture = surfaceFeatures(loadSource(featuresSource), features);
             // Written beside and renamed, so a failed run leaves no half-written file.
             const std::string partial = featuresOut + ".partial.exr";
-            neumip::writeMipmappedExr(partial, {texture}, "f", false);
-            std::filesystem::rename(partial, featuresOut);
+            try {
+                neumip::writeMipmappedExr(partial, {texture}, "f", false);
+                std::filesystem::rename(partial, featuresOut);
+            } catch (...) {
+                std::filesystem::remove(partial);
+                throw;
+            }
             std::fprintf(stderr, "wrote %s: %dx%d, %d features\n", featuresOut.c_str(), texture.size, texture.size,
                          texture.channels);
         }
