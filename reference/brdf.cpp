@@ -60,6 +60,11 @@ float brdfPdf(const BrdfParameters& p, const glm::vec3& wi, const glm::vec3& wo)
     return pdf;
 }
 
+glm::vec3 sampleCosineHemisphere(float xi0, float xi1) {
+    const float r = std::sqrt(xi0), phi = 2.0f * kPi * xi1;
+    return {r * std::cos(phi), r * std::sin(phi), std::sqrt(std::max(0.0f, 1.0f - xi0))};
+}
+
 BrdfSample sampleBrdf(const BrdfParameters& p, const glm::vec3& wo, float xi0, float xi1, float xi2) {
     BrdfSample s;
     if (wo.z <= 0.0f) return s;
@@ -73,8 +78,7 @@ BrdfSample sampleBrdf(const BrdfParameters& p, const glm::vec3& wo, float xi0, f
         const glm::vec3 h{sinH * std::cos(phi), sinH * std::sin(phi), cosH};
         s.wi = 2.0f * glm::dot(wo, h) * h - wo;
     } else {
-        const float r = std::sqrt(xi1), phi = 2.0f * kPi * xi2;
-        s.wi = {r * std::cos(phi), r * std::sin(phi), std::sqrt(std::max(0.0f, 1.0f - xi1))};
+        s.wi = sampleCosineHemisphere(xi1, xi2);
     }
     if (s.wi.z <= 0.0f) return s;
     const float pdf = brdfPdf(p, s.wi, wo);

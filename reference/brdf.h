@@ -24,6 +24,8 @@ struct BrdfSample {
     glm::vec3 weight{0.0f};  // f · cosθi / pdf; zero when the sample is below the surface
 };
 
+// A direction around +z with density cosθ / π (Malley's method) from (xi0, xi1) in [0, 1)².
+glm::vec3 sampleCosineHemisphere(float xi0, float xi1);
 // Draws ωi from the mixture (1 - ks) · cosine + ks · (D(h) cosθh reflected about h).
 BrdfSample sampleBrdf(const BrdfParameters& p, const glm::vec3& wo, float xi0, float xi1, float xi2);
 // Density of sampleBrdf's ωi (solid angle).

@@ -7,14 +7,9 @@
 #include "reference/footprint_image.h"
 #include "reference/periodic_scene.h"
 #include "reference/random.h"
+#include "reference/transport.h"
 
 namespace neumip::reference {
-namespace {
-
-constexpr float kPi = 3.14159265358979323846f;
-constexpr float kRayOffset = 1e-5f;  // as transport.cpp's secondary rays
-
-}  // namespace
 
 Texture surfaceFeatures(const MaterialSource& source, const SurfaceFeatureOptions& o) {
     const PeriodicScene scene(source, o.threads);
@@ -27,7 +22,7 @@ Texture surfaceFeatures(const MaterialSource& source, const SurfaceFeatureOption
     const float H = std::max(source.depth, 1e-6f);
     forEachRow(n, o.threads, [&](int j, RayCounter&) {
         for (int i = 0; i < n; ++i) {
-            double sum[7] = {};
+            std::array<double, kSurfaceFeatureNames.size()> sum{};
             Random random(hashKey(o.seed, uint64_t(j) * n + i));
             for (int sy = 0; sy < m; ++sy)
                 for (int sx = 0; sx < m; ++sx) {
@@ -42,9 +37,8 @@ Texture surfaceFeatures(const MaterialSource& source, const SurfaceFeatureOption
                     const glm::vec3 p = hit.position + kRayOffset * hit.normal;
                     int escaped = 0;
                     for (int k = 0; k < o.visibilityRays; ++k) {
-                        // Cosine-weighted direction around the normal (Malley's method).
-                        const float r = std::sqrt(random.uniform()), phi = 2.0f * kPi * random.uniform();
-                        const glm::vec3 local(r * std::cos(phi), r * std::sin(phi), std::sqrt(std::max(0.0f, 1.0f - r * r)));
+                        const float xi0 = random.uniform(), xi1 = random.uniform();
+                        const glm::vec3 local = sampleCosineHemisphere(xi0, xi1);
                         if (!scene.occluded(p, frame.toWorld(local), std::numeric_limits<float>::infinity())) ++escaped;
                     }
                     sum[0] += 1.0 + hit.position.z / H;

@@ -6,9 +6,6 @@ namespace neumip::reference {
 namespace {
 
 constexpr float kPi = 3.14159265358979323846f;
-// Secondary rays start this far off the surface along its normal: far above float rounding of
-// coordinates of order 1, far below the finest feature (a texel of a 4096² height image).
-constexpr float kRayOffset = 1e-5f;
 
 }  // namespace
 

@@ -10,6 +10,10 @@
 
 namespace neumip::reference {
 
+// Secondary rays start this far off the surface along its normal: far above float rounding of
+// coordinates of order 1, far below the finest feature (a texel of a 4096² height image).
+inline constexpr float kRayOffset = 1e-5f;
+
 struct RayCounter {
     uint64_t rays = 0;
 };
