@@ -78,7 +78,8 @@ Material makeTestMaterial(const TestMaterialOptions& o) {
         OffsetModule off;
         off.texture = buildMipChain(periodicPattern(o.resolution, o.channels, 0, random), o.levels);
         // Small depths (a few hundredths of a period), like trained materials.
-        off.network = randomMlp(widths(o.channels + layout::kOffsetDirectionValues, o.offsetHidden > 0 ? o.offsetHidden : o.hidden, o.hiddenLayers,
+        off.network = randomMlp(widths(o.channels + layout::kOffsetDirectionValues, o.offsetHidden > 0 ? o.offsetHidden : o.hidden,
+                                       o.offsetHiddenLayers > 0 ? o.offsetHiddenLayers : o.hiddenLayers,
                                        layout::kOffsetOutputs), 0.03f, random);
         off.network.layers.back().bias[0] = -0.02f;
         m.offset = std::move(off);

@@ -15,6 +15,7 @@ struct TestMaterialOptions {
     int hidden = 25;      // width of the decoder's hidden layers
     int offsetHidden = 0; // width of the offset network's hidden layers; 0: `hidden`
     int hiddenLayers = 3; // 4 linear layers in all, as in the paper
+    int offsetHiddenLayers = 0; // hidden layers of the offset network; 0: `hiddenLayers`
     uint32_t seed = 1;
     DecoderLayout decoderLayout;  // the decoder's direction inputs and cosine factor
 };

@@ -1,11 +1,12 @@
 #include "reference/transport.h"
 
 #include <limits>
+#include <numbers>
 
 namespace neumip::reference {
 namespace {
 
-constexpr float kPi = 3.14159265358979323846f;
+constexpr float kPi = std::numbers::pi_v<float>;
 
 }  // namespace
 

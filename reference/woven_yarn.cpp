@@ -3,11 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <numbers>
 
 namespace neumip::reference {
 namespace {
 
-constexpr float kPi = 3.14159265358979323846f;
+constexpr float kPi = std::numbers::pi_v<float>;
 
 // A tube (open at its ends) around the curve centre(s), with a section of half-axes
 // (width, thickness) along the side and up vectors of the curve's frame. The frame's side

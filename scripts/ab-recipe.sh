@@ -20,6 +20,8 @@
 #   c12, h16, o12 ...  other latent channels / network widths / offset network width (--offset-hidden)
 #   feat     latents started from the source's mesostructure features (--init-features
 #            datasets/features/NAME.exr, made by neumip-reference features when missing)
+#   l3, ol3 ... linear layers of the decoder / of the offset network (--layers, --offset-layers;
+#            l alone sets both)
 #   d1, d2 ...  level sampling: P(level s) ~ 2^(-N s) (--level-decay N) instead of uniform
 # Results: out/ab/MATERIAL_ARM.neumip (material, training log .csv beside it).
 # Environment: BUILD (default build-train).
@@ -63,6 +65,8 @@ run_arm() {  # MATERIAL ARM
             c[0-9]*) extra+=(--channels "${option#c}") ;;
             h[0-9]*) extra+=(--hidden "${option#h}") ;;
             o[0-9]*) extra+=(--offset-hidden "${option#o}") ;;
+            l[0-9]*) extra+=(--layers "${option#l}") ;;
+            ol[0-9]*) extra+=(--offset-layers "${option#ol}") ;;
             d[0-9]*) extra+=(--level-decay "${option#d}") ;;
             feat) extra+=(--init-features "$(features_of "$material")") ;;
             *) echo "unknown recipe option $option" >&2; return 2 ;;

@@ -142,6 +142,7 @@ if grep -q -- '--cosine-factored' <<<"$HELP"; then TRAIN_ARGS+=(--cosine-factore
 if grep -q -- '--pyramid-curriculum' <<<"$HELP"; then TRAIN_ARGS+=(--pyramid-curriculum); fi
 if grep -q -- '--level-decay' <<<"$HELP"; then TRAIN_ARGS+=(--level-decay 1); fi
 if grep -q -- '--offset-hidden' <<<"$HELP"; then TRAIN_ARGS+=(--offset-hidden 16); fi
+TRAIN_ARGS+=(--hidden 32)  # the shipped decoder width (docs/training.md, "Network width")
 DESCRIPTION=$("$PY" -c 'import json, sys; print(json.load(open(sys.argv[1])).get("description", ""))' "$SOURCE")
 [ -n "$DESCRIPTION" ] && TRAIN_ARGS+=(--description "$DESCRIPTION")
 echo "== training: $DATASET -> $MATERIAL ($MINUTES min budget)"

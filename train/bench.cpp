@@ -71,7 +71,7 @@ void runBenchmark(const TrainOptions& options, int steps, bool keepMemory) {
         std::fflush(stdout);
     };
     std::printf("model: R %d, L %d, c %d, offset %s (c_off %d, %d x %d), decoder %d x %d\n", m.resolution, m.levels,
-                m.channels, m.offset ? "on" : "off", m.offsetChannels, m.layers, m.offsetWidth(), m.layers, m.hidden);
+                m.channels, m.offset ? "on" : "off", m.offsetChannels, m.offsetDepth(), m.offsetWidth(), m.layers, m.hidden);
     if (m.offset) phase("curriculum (offset blur on)", true);
     phase(m.offset ? "after curriculum" : "no offset", false);
 

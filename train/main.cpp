@@ -37,7 +37,10 @@ int main(int argc, char** argv) {
         ->capture_default_str()->check(CLI::Range(0, 1024));
     app.add_option("--level-decay", o.levelDecay, "level sampling: P(level s) ~ 2^(-decay s); 0 uniform, 2 by texel count")
         ->capture_default_str()->check(CLI::Range(0.0, 8.0));
-    app.add_option("--layers", o.model.layers, "linear layers per network")->capture_default_str()->check(CLI::Range(1, 16));
+    app.add_option("--layers", o.model.layers, "linear layers per network (of the decoder with --offset-layers)")
+        ->capture_default_str()->check(CLI::Range(1, 16));
+    app.add_option("--offset-layers", o.model.offsetLayers, "linear layers of the offset network (0: --layers)")
+        ->capture_default_str()->check(CLI::Range(0, 16));
     app.add_option("--iterations", o.iterations, "training steps")->capture_default_str()->check(CLI::PositiveNumber);
     app.add_option("--batch", o.batch, "queries per step")->capture_default_str()->check(CLI::Range(1, 1 << 22));
     app.add_option("--lr", o.learningRate, "Adam learning rate")->capture_default_str()->check(CLI::PositiveNumber);

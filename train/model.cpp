@@ -133,7 +133,7 @@ NeuMipModel::NeuMipModel(const ModelOptions& options, uint64_t seed, double init
         offsetTexture_ = register_parameter("offset_texture", torch::zeros({int64_t(R) * R, options.offsetChannels}));
         offsetNetwork_ = register_module(
             "offset_network", mlp(options.offsetChannels + layout::kOffsetDirectionValues, options.offsetWidth(),
-                                  options.layers, layout::kOffsetOutputs));
+                                  options.offsetDepth(), layout::kOffsetOutputs));
     }
     decoder_ = register_module("decoder", mlp(options.decoderLayout.inputs(options.channels), options.hidden,
                                               options.layers, layout::headOutputs(Head::YuvExpShadow)));

@@ -29,6 +29,8 @@ struct ModelOptions {
     // at 16 the trainer's 400-step smoke run on the synthetic dataset stalled (13 dB, 33 at 20).
     int offsetHidden = 0;
     int offsetWidth() const { return offsetHidden > 0 ? offsetHidden : hidden; }
+    int offsetLayers = 0;    // linear layers of the offset network; 0: `layers`
+    int offsetDepth() const { return offsetLayers > 0 ? offsetLayers : layers; }
     float minCos = 0.6f;     // the 0.6 of H (NEUMIP.md §4)
     DecoderLayout decoderLayout;  // the decoder's direction inputs and whether cos θi is factored out
 };

@@ -162,11 +162,11 @@ std::string decoderInputsName(const DecoderLayout& layout) {
 std::string runConfig(const TrainOptions& o, const Dataset& d) {
     const ModelOptions& m = o.model;
     return fmt::format(
-        "dataset={} R={} L={} c={} offset={} c_off={} L_off={} hidden={} offset_hidden={} layers={} iterations={} batch={} lr={} "
+        "dataset={} R={} L={} c={} offset={} c_off={} L_off={} hidden={} offset_hidden={} layers={} offset_layers={} iterations={} batch={} lr={} "
         "final_lr={} decay={} loss={} seed={} blur={}..{} curriculum={} init={} decoder_inputs={} cosine_factored={} "
         "latent_lr_scale={} pyramid_curriculum={} level_decay={} init_features={} init_feature_scale={}",
         d.folder.string(), m.resolution, m.levels, m.channels, m.offset, m.offsetChannels, m.offsetLevels, m.hidden,
-        m.offsetWidth(), m.layers, o.iterations, o.batch, o.learningRate, o.finalLearningRate, o.decayFraction, lossName(o.loss), o.seed,
+        m.offsetWidth(), m.layers, m.offsetDepth(), o.iterations, o.batch, o.learningRate, o.finalLearningRate, o.decayFraction, lossName(o.loss), o.seed,
         o.blurStart, o.blurEnd, o.curriculumFraction, o.initStddev, decoderInputsName(m.decoderLayout),
         m.decoderLayout.cosineFactored, o.latentLearningRateScale, o.pyramidCurriculum, o.levelDecay, o.initFeatures.string(),
         o.initFeatureScale);

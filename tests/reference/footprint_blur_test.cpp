@@ -2,6 +2,7 @@
 // sqrt(σ² - σ0²) (docs/conventions.md, "Dataset levels"): check against rendering with the wide
 // footprint directly, at two σ.
 #include <cmath>
+#include <numbers>
 
 #include <gtest/gtest.h>
 
@@ -12,7 +13,7 @@
 namespace neumip::reference {
 namespace {
 
-constexpr float kPi = 3.14159265358979323846f;
+constexpr float kPi = std::numbers::pi_v<float>;
 
 double rmsDifference(const Image& a, const Image& b) {
     double sum = 0.0;

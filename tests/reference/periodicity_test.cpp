@@ -2,6 +2,7 @@
 // window by half a period rolls the image by half its size, so its edges continue each other),
 // and grazing rays that leave the tile meet the neighbouring tiles, not a hole.
 #include <cmath>
+#include <numbers>
 
 #include <gtest/gtest.h>
 
@@ -12,7 +13,7 @@
 namespace neumip::reference {
 namespace {
 
-constexpr float kPi = 3.14159265358979323846f;
+constexpr float kPi = std::numbers::pi_v<float>;
 
 MaterialSource texturedHeightfield(const std::filesystem::path& dir, float depth) {
     const auto height = testing::writeHeightImage(dir / "h.exr", 64, [](float u, float v) {

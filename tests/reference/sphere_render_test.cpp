@@ -3,6 +3,7 @@
 // Lambert patch gives n · l), alpha the coverage of the unit disk's image, and scales that
 // would stretch the mesostructure refused.
 #include <cmath>
+#include <numbers>
 
 #include <gtest/gtest.h>
 
@@ -12,7 +13,7 @@
 namespace neumip::reference {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 
 struct Hit {
     bool hit;

@@ -24,6 +24,7 @@ ModelOptions optionsOf(const Material& m) {
         o.offsetLevels = m.offset->texture.levelCount();
         o.minCos = m.offset->minCos;
         o.offsetHidden = m.offset->network.layers.front().outputs;
+        o.offsetLayers = int(m.offset->network.layers.size());
     }
     o.hidden = m.decoder.layers.front().outputs;
     o.layers = int(m.decoder.layers.size());
@@ -101,6 +102,20 @@ TEST(TrainerForward, EqualsPlainEvaluationWithHalfVectorAndFactoredCosine) {
     o.decoderLayout.directions = {DirectionInput::Wi, DirectionInput::Wo, DirectionInput::Half};
     o.decoderLayout.cosineFactored = true;
     compareAtRandomQueries(makeTestMaterial(o));
+}
+
+TEST(TrainerForward, EqualsPlainEvaluationWithNetworksOfDifferentDepths) {
+    // --layers and --offset-layers apart: a 3-layer decoder beside a 4-layer offset network.
+    TestMaterialOptions o;
+    o.resolution = 32;
+    o.levels = 4;
+    o.seed = 9;
+    o.hiddenLayers = 2;
+    o.offsetHiddenLayers = 3;
+    const Material m = makeTestMaterial(o);
+    ASSERT_EQ(m.decoder.layers.size(), 3u);
+    ASSERT_EQ(m.offset->network.layers.size(), 4u);
+    compareAtRandomQueries(m);
 }
 
 }  // namespace
