@@ -10,7 +10,7 @@
 # at once, one thread each, each with its log in out/train-NAME.log: on a 2-core machine every
 # run then gets the same share, and the budgets are training-time budgets; JOBS=N: at most N
 # at a time, the next starting when one ends), HIDDEN (network
-# width, default 20; specular 25), OFFSET_HIDDEN (the offset network's width, default 16;
+# width, default 32; specular 25), OFFSET_HIDDEN (the offset network's width, default 16;
 # specular 25), RECIPE (default "--loss log --cosine-factored --pyramid-curriculum --level-decay 1"), MINUTES_ALL (one budget
 # for all).
 set -euo pipefail
@@ -24,10 +24,11 @@ TRAIN="$BUILD/train/neumip-train"
 # log-space loss, the cosine factored out of the decoder, the blur curriculum on every pyramid
 # level, level sampling P(s) ~ 2^-s ("Level sampling"); specular on its mirror-sampled query
 # dataset (NAME_qm, "Mirror-sampled queries"), wool on its query dataset with grazing buffers
-# (NAME_qg, "Grazing buffers"). Width 20 (docs/training.md, "Network
-# width"): within 0.1 dB of width 25 at level 0 on cliff, wool and wool_twisted, for 67 % of the
-# multiply-adds; specular keeps 25 (width 16 lost 0.73 dB there).
-HIDDEN=${HIDDEN:-20}
+# (NAME_qg, "Grazing buffers"). Decoder width 32 (docs/training.md, "Network width"): +0.5 to
+# +0.9 dB at level 0 over width 20 on wool_twisted and cliff with this recipe, more than the
+# 0.3 dB a narrower default may lose, for 2.3x the decoder's multiply-adds. specular keeps 25:
+# at 32 it made the same level 0 (12.23 against 12.21 dB) and a lower mean (13.45 against 13.86).
+HIDDEN=${HIDDEN:-32}
 # The offset network is 16 wide (docs/training.md, "Offset network width"): within 0.3 dB of 20
 # at levels 0-3 on wool_twisted and cliff, for 67 % of its multiply-adds.
 OFFSET_HIDDEN=${OFFSET_HIDDEN:-16}
