@@ -13,7 +13,12 @@ void applyDrawState(const Api& gl, const DrawState& s) {
     } else {
         gl.Disable(GL_CULL_FACE);
     }
-    gl.Disable(GL_SCISSOR_TEST);
+    if (s.scissorHeight >= 0) {
+        gl.Enable(GL_SCISSOR_TEST);
+        gl.Scissor(0, s.scissorY, s.viewportWidth, s.scissorHeight);
+    } else {
+        gl.Disable(GL_SCISSOR_TEST);
+    }
     gl.Disable(GL_FRAMEBUFFER_SRGB);
     if (s.depthTest) {
         gl.Enable(GL_DEPTH_TEST);

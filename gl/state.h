@@ -18,10 +18,14 @@ struct DrawState {
     bool clearColor = true;
     bool clearDepth = true;
     float clearValue[4] = {0, 0, 0, 0};
+    // Only rows [scissorY, scissorY + scissorHeight) of the viewport (GL rows, bottom up) are
+    // drawn and cleared; scissorHeight < 0: all of it.
+    int scissorY = 0;
+    int scissorHeight = -1;
 };
 
-// Applies the whole DrawState (and clears what it asks); blending, scissor and sRGB conversion
-// are always off in this renderer.
+// Applies the whole DrawState (and clears what it asks); blending and sRGB conversion are always
+// off in this renderer.
 void applyDrawState(const Api& gl, const DrawState& state);
 
 // Binds `textures` to units 0, 1, ... in order.

@@ -1,6 +1,8 @@
 #include "render/renderer.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -158,6 +160,7 @@ void Renderer::drawSurfacePass(const Shot& shot, const gl::Program& p) {
     state.viewportWidth = width_;
     state.viewportHeight = height_;
     state.cullBackFaces = backFacesHidden(shot);
+    state.scissorY = bandY_, state.scissorHeight = bandHeight_;
     // The material pass shades only pixels this pass covered (depth < 1), where it wrote every
     // target: the targets need no clear, only the depth.
     state.clearColor = false;
@@ -187,6 +190,7 @@ void Renderer::drawMaterialPass(const Shot& shot, const gl::Program& p, bool for
     state.clearValue[0] = shot.background.r;
     state.clearValue[1] = shot.background.g;
     state.clearValue[2] = shot.background.b;
+    state.scissorY = bandY_, state.scissorHeight = bandHeight_;
     gl::applyDrawState(gl, state);
 
     gl.UseProgram(p.id());
@@ -215,23 +219,38 @@ void Renderer::drawMaterialPass(const Shot& shot, const gl::Program& p, bool for
     gl.DrawArrays(GL_TRIANGLES, 0, 3);
 }
 
-double Renderer::draw(const Shot& shot, const ShaderOptions& options) {
+double Renderer::draw(const Shot& shot, const ShaderOptions& options, ImageRows rows) {
     programKey(shot, options);  // no material: throws, whatever the size
     const bool flat = shot.mode == ShotMode::Flat;
     const int width = flat ? flatResolution() : shot.width;
     const int height = flat ? flatResolution() : shot.height;
     if (width <= 0 || height <= 0) {  // a zero-size viewport (a minimised window) draws nothing
         width_ = height_ = 0;
+        rowsDrawn_ = 0;
+        previous_ = {};
         last_ = {};
         return 0.0;
     }
+    const int top = std::clamp(rows.top, 0, height), bottom = rows.bottom < 0 ? height : std::clamp(rows.bottom, top, height);
+    const bool whole = top == 0 && bottom == height;
+    const bool resized = !framebuffer_ || width != width_ || height != height_;
+    if (resized && top > 0) throw std::logic_error("Renderer::draw: a band of a new size must start at the top row");
     const Programs& p = programs(shot, options);
     const auto start = std::chrono::steady_clock::now();
+    if (whole) {
+        previous_ = {};
+    } else if (top == 0) {
+        previous_ = resized ? std::move(color_) : gl::Texture2D{};
+    }
     resizeTarget(width, height);
+    bandY_ = whole ? 0 : height - bottom;
+    bandHeight_ = whole ? -1 : bottom - top;
+    rowsDrawn_ = bottom;
     if (p.surface) drawSurfacePass(shot, p.surface);
     drawMaterialPass(shot, p.material, shadesForward(shot, options));
     api().BindVertexArray(0);
     api().Finish();
+    if (rowsDrawn_ == height) previous_ = {};
     last_.drawMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return last_.drawMs;
 }
@@ -264,10 +283,18 @@ void Renderer::present(GLuint framebuffer, int width, int height, float exposure
     gl::applyDrawState(gl, state);
     if (!color_ || width_ == 0 || height_ == 0) return;
     gl.UseProgram(displayProgram_.id());
-    gl::bindTextures(gl, {&color_});
     gl.Uniform1i(displayProgram_.uniform("uImage"), 0);
     gl.Uniform1f(displayProgram_.uniform("uExposureScale"), std::exp2(exposureStops));
     gl.BindVertexArray(emptyVao_.id());
+    if (previous_) {  // a frame drawn band by band: the image before it, then the rows drawn so far
+        gl::bindTextures(gl, {&previous_});
+        gl.DrawArrays(GL_TRIANGLES, 0, 3);
+        const int windowRows = int(std::lround(double(rowsDrawn_) * height / height_));
+        state.clearColor = false;
+        state.scissorY = height - windowRows, state.scissorHeight = windowRows;
+        gl::applyDrawState(gl, state);
+    }
+    gl::bindTextures(gl, {&color_});
     gl.DrawArrays(GL_TRIANGLES, 0, 3);
     gl.BindVertexArray(0);
 }

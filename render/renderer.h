@@ -18,6 +18,12 @@
 
 namespace neumip {
 
+// Image rows [top, bottom) of a shot, top row first (bottom < 0: to the last row).
+struct ImageRows {
+    int top = 0;
+    int bottom = -1;
+};
+
 class Renderer {
 public:
     explicit Renderer(gl::Context& context);
@@ -40,7 +46,11 @@ public:
     // Draws one frame into the float target (resized to the shot) and waits for it: returns the
     // wall-clock milliseconds of the draw including glFinish (not the program's generation and
     // compile on a cache miss: lastDraw() has those). A zero-size shot draws nothing.
-    double draw(const Shot& shot, const ShaderOptions& options = {});
+    // With `rows`, only those rows are drawn (a frame refined band by band, docs/viewer.md): the
+    // other rows keep what the target held. A band that starts a new size (top 0) keeps the
+    // previous image, which present() shows upscaled below the rows drawn so far; the pixels of
+    // the bands equal those of one whole draw.
+    double draw(const Shot& shot, const ShaderOptions& options = {}, ImageRows rows = {});
 
     // The parts of the last draw() or prepare(), wall clock. On a cache miss the shader source is
     // generated and compiled and linked; on llvmpipe the JIT of the shader variant then happens
@@ -55,7 +65,8 @@ public:
     const DrawTimes& lastDraw() const { return last_; }
     // The last frame: linear RGBA, top row first.
     Image readback() const;
-    // Tone-maps the last frame into `framebuffer` (0: the window) at the given size.
+    // Tone-maps the last frame into `framebuffer` (0: the window) at the given size; while a
+    // frame is drawn band by band, the image before it under the rows not drawn yet.
     void present(GLuint framebuffer, int width, int height, float exposureStops);
 
     int targetWidth() const { return width_; }
@@ -101,6 +112,12 @@ private:
     std::vector<gl::Texture2D> surface_;
     gl::Framebuffer surfaceFramebuffer_;
     int width_ = 0, height_ = 0;
+    // A frame drawn band by band: GL rows [bandY_, bandY_ + bandHeight_) of this draw (height
+    // < 0: all), the image rows drawn so far from the top, and the image before the first band
+    // (empty when that was of the same size: the target itself still holds it).
+    int bandY_ = 0, bandHeight_ = -1;
+    int rowsDrawn_ = 0;
+    gl::Texture2D previous_;
 };
 
 }  // namespace neumip

@@ -178,7 +178,12 @@ private:
     void toggleFullscreen();
     void saveKeyScreenshot();
     bool mustDraw(const Shot& shot) const;
-    bool drawFrame(const Shot& shot);  // false: the draw failed (message shown, last good settings restored)
+    // false: the draw failed (message shown, last good settings restored). With `rows`, one band
+    // of a frame refined band by band; the shot counts as drawn once its last row is.
+    bool drawFrame(const Shot& shot, ImageRows rows = {});
+    // Rows per band of a full-size refine of `shot`: the whole height when one draw fits the
+    // frame budget.
+    int refineBandRows(const Shot& shot) const;
     PanelInfo panelInfo(int renderWidth, int renderHeight) const;
     void report() const;
 
@@ -205,6 +210,10 @@ private:
     InteractionScale interaction_;
     std::optional<Clock::time_point> lastInput_;
     bool reducedShown_ = false;  // the image on screen was rendered at the interactive scale
+    // A full-size refine drawn band by band (docs/viewer.md, "Interactive scale"): its shot, the
+    // next band's first row and the rows per band.
+    std::optional<Shot> banded_;
+    int bandTop_ = 0, bandRows_ = 0;
     int lastFbWidth_ = 0, lastFbHeight_ = 0;  // a window being resized counts as input
     // Background compile: the worker warms programs (and loads materials); until then the old
     // program (and the old material) is drawn.
@@ -417,15 +426,30 @@ void Viewer::saveKeyScreenshot() {
     std::fprintf(stderr, "neumip-view: %s\n", state_.message.c_str());
 }
 
-bool Viewer::mustDraw(const Shot& shot) const {
-    if (!drawn_ || options_.frames > 0 || state_.continuous) return true;
-    // The image is redrawn when anything that changes it changed; exposure only changes the display.
-    Shot a = shot, b = *drawn_;
+// Whether the two shots render the same image (exposure only changes the display).
+bool sameImage(Shot a, Shot b) {
     a.exposure = b.exposure = 0.0f;
-    return a.toJson("/") != b.toJson("/");
+    return a.toJson("/") == b.toJson("/");
 }
 
-bool Viewer::drawFrame(const Shot& shot) {
+bool Viewer::mustDraw(const Shot& shot) const {
+    if (!drawn_ || options_.frames > 0 || state_.continuous) return true;
+    // The image is redrawn when anything that changes it changed.
+    return !sameImage(shot, *drawn_);
+}
+
+int Viewer::refineBandRows(const Shot& shot) const {
+    // The full-size draw's cost, scaled from the last draw by the pixel count (its size was
+    // usually the interactive scale's); a band of kBandBudgetMs or less, at most kMaxBands.
+    constexpr double kBandBudgetMs = 120.0;
+    constexpr int kMaxBands = 8;
+    const double drawnPixels = double(std::max(1, drawn_->width)) * std::max(1, drawn_->height);
+    const double estimateMs = renderer_->lastDraw().drawMs * double(shot.width) * shot.height / drawnPixels;
+    const int bands = std::clamp(int(std::ceil(estimateMs / kBandBudgetMs)), 1, kMaxBands);
+    return (shot.height + bands - 1) / bands;
+}
+
+bool Viewer::drawFrame(const Shot& shot, ImageRows rows) {
     const auto start = Clock::now();
     try {
         const bool first = !drawn_.has_value() && firstDrawMs_ == 0.0;
@@ -433,7 +457,7 @@ bool Viewer::drawFrame(const Shot& shot) {
         timer_.begin();
         // draw() returns the time of the draw alone; the wall time here also holds the shader
         // generation and compile of a new program (the first frame's cost).
-        renderer_->draw(shot);
+        renderer_->draw(shot, {}, rows);
         timer_.end();
         const double ms = msSince(start);
         lastDrawMs_ = ms;
@@ -448,7 +472,7 @@ bool Viewer::drawFrame(const Shot& shot) {
             warmDrawWorstMs_ = std::max(warmDrawWorstMs_, ms);
             ++warmDraws_;
         }
-        drawn_ = shot;
+        if (rows.bottom < 0 || rows.bottom >= shot.height) drawn_ = shot;
         return true;
     } catch (const std::exception& e) {
         timer_.end();
@@ -607,9 +631,26 @@ int Viewer::run() {
             noteShown_ = true;
         } else if (mustDraw(shot)) {
             compiled = !renderer_->hasProgram(shot);
-            drew = drawFrame(shot);
+            // A full-size refine that would hold the window longer than the band budget is drawn
+            // one band per frame, over the upscaled reduced image (not in --frames or continuous
+            // runs, which want whole frames).
+            ImageRows rows;
+            if (factor == 1.0f && !compiled && drawn_ && options_.frames == 0 && !state_.continuous) {
+                if (!banded_ || !sameImage(*banded_, shot)) {
+                    banded_ = shot;
+                    bandTop_ = 0;
+                    bandRows_ = refineBandRows(shot);
+                }
+                if (bandRows_ < shot.height) rows = {bandTop_, std::min(shot.height, bandTop_ + bandRows_)};
+            }
+            if (rows.bottom < 0) banded_.reset();
+            drew = drawFrame(shot, rows);
+            if (banded_) {
+                bandTop_ = rows.bottom;
+                if (!drew || bandTop_ >= shot.height) banded_.reset();
+            }
             noteShown_ = false;
-            if (drew) reducedShown_ = factor < 1.0f;
+            if (drew) reducedShown_ = factor < 1.0f || banded_.has_value();
         } else {
             drawn_->exposure = s.exposure;  // exposure is applied by present(): no new render needed
         }

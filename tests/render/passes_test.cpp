@@ -8,6 +8,7 @@
 // the same bits, not merely close: any difference is a bug in one of the paths.
 #include <cstring>
 #include <filesystem>
+#include <stdexcept>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -108,6 +109,50 @@ TEST(BackFaceCulling, NotFromInsideTheSphere) {
     const Image image = renderer.readback();
     for (int y = 0; y < image.height; ++y)
         for (int x = 0; x < image.width; ++x) ASSERT_EQ(image.at(x, y, 3), 1.0f) << "pixel " << x << ", " << y;
+}
+
+// A frame drawn band by band (the viewer's full-size refine, docs/viewer.md) after an image of
+// another size must equal one whole draw to the bit: the scissor only selects which fragments
+// run, not what they compute. One plane (forward) and one sphere (two passes) shot.
+TEST(BandedDraw, BandsEqualOneWholeDrawBitForBit) {
+    const Material m = makeTestMaterial({.resolution = 32, .levels = 4});
+    Renderer renderer(testing::osmesaContext());
+    renderer.setMaterial(m);
+    for (const char* mesh : {"plane", "sphere"}) {
+        SCOPED_TRACE(mesh);
+        Shot shot;
+        shot.mesh = mesh;
+        shot.width = 96, shot.height = 64;
+        renderer.draw(shot);
+        const Image whole = renderer.readback();
+        Shot reduced = shot;
+        reduced.width = 32, reduced.height = 21;
+        renderer.draw(reduced);
+        for (const ImageRows rows : {ImageRows{0, 20}, ImageRows{20, 45}, ImageRows{45, 64}}) renderer.draw(shot, {}, rows);
+        EXPECT_TRUE(testing::showsContent(whole));
+        EXPECT_TRUE(sameBits(renderer.readback(), whole));
+        // A band draws its rows only: the others keep the image before it.
+        Shot relit = shot;
+        relit.light.intensity *= 2.5f;
+        renderer.draw(relit);
+        const Image other = renderer.readback();
+        ASSERT_FALSE(sameBits(other, whole));
+        renderer.draw(shot);
+        renderer.draw(relit, {}, ImageRows{20, 45});
+        Image mixed = renderer.readback();
+        int differing = 0;
+        for (int y = 0; y < mixed.height; ++y)
+            for (int x = 0; x < mixed.width; ++x)
+                for (int c = 0; c < 4; ++c) {
+                    const float want = (y >= 20 && y < 45 ? other : whole).at(x, y, c);
+                    ASSERT_EQ(std::memcmp(&mixed.at(x, y, c), &want, sizeof(float)), 0) << "pixel " << x << ", " << y;
+                    differing += whole.at(x, y, c) != other.at(x, y, c);
+                }
+        EXPECT_GT(differing, 100) << "the relit image should differ";
+        // A band of a new size that does not start at the top row has nothing to stand on.
+        renderer.draw(reduced);
+        EXPECT_THROW(renderer.draw(shot, {}, ImageRows{20, 45}), std::logic_error);
+    }
 }
 
 }  // namespace
