@@ -31,6 +31,9 @@ int main(int argc, char** argv) {
     app.add_option("--interactive-scale", o.interactiveScale,
                    "render size factor while dragging or scrolling (default 1/3), full size once the input stops (1: off)")
         ->check(CLI::Range(0.05f, 1.0f));
+    app.add_option("--refine-band-ms", o.refineBandMs,
+                   "a full-size refine expected to take longer is drawn in bands of about this many ms, one per frame")
+        ->capture_default_str()->check(CLI::PositiveNumber);
     app.add_flag("--no-background-compile", noBackground, "compile new shaders on the main thread (the frame waits)");
     app.add_option("--input-script", inputScript, "replay this interaction (docs/viewer.md), print per-phase frame times, exit")
         ->check(CLI::ExistingFile);

@@ -440,12 +440,11 @@ bool Viewer::mustDraw(const Shot& shot) const {
 
 int Viewer::refineBandRows(const Shot& shot) const {
     // The full-size draw's cost, scaled from the last draw by the pixel count (its size was
-    // usually the interactive scale's); a band of kBandBudgetMs or less, at most kMaxBands.
-    constexpr double kBandBudgetMs = 120.0;
+    // usually the interactive scale's); a band of options_.refineBandMs or less, at most kMaxBands.
     constexpr int kMaxBands = 8;
     const double drawnPixels = double(std::max(1, drawn_->width)) * std::max(1, drawn_->height);
     const double estimateMs = renderer_->lastDraw().drawMs * double(shot.width) * shot.height / drawnPixels;
-    const int bands = std::clamp(int(std::ceil(estimateMs / kBandBudgetMs)), 1, kMaxBands);
+    const int bands = std::clamp(int(std::ceil(estimateMs / options_.refineBandMs)), 1, kMaxBands);
     return (shot.height + bands - 1) / bands;
 }
 
@@ -537,8 +536,8 @@ void Viewer::endScriptFrame(double ms, bool drew, bool reduced, bool compiled) {
     r.reduced = reduced;
     r.compiled = compiled;
     r.pending = pendingThisFrame_;
-    r.width = drew ? drawn_->width : 0;
-    r.height = drew ? drawn_->height : 0;
+    r.width = drew ? renderer_->targetWidth() : 0;  // the render target: a band of a refine is full size
+    r.height = drew ? renderer_->targetHeight() : 0;
     r.drawMs = drew ? lastDrawMs_ : 0.0;
     r.compileMs = drew && compiled ? renderer_->lastDraw().sourceMs + renderer_->lastDraw().compileMs : 0.0;
     records_.push_back(r);

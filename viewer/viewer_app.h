@@ -22,6 +22,7 @@ struct ViewerOptions {
     bool fullscreen = false;
     float renderScale = 1.0f;
     float interactiveScale = 1.0f / 3.0f;  // render size factor while interacting (viewer/interaction_scale.h); 1: off
+    double refineBandMs = 120.0;  // a full-size refine expected to take longer is drawn in bands of about this
     bool backgroundCompile = true;    // compile new programs on a worker thread (viewer/background_compiler.h)
     std::filesystem::path inputScript;  // replay this interaction (viewer/input_script.h), print the summary, exit
     std::filesystem::path frameLog;     // with inputScript: every frame's time as CSV

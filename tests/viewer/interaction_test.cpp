@@ -100,6 +100,23 @@ TEST_F(ViewerInteraction, ScriptReducesRefinesAndCompilesInTheBackground) {
     EXPECT_EQ(rows.back().width, 320);
 }
 
+TEST_F(ViewerInteraction, SlowRefineIsDrawnInBands) {
+    // A band budget no draw fits: the refine after the drag takes the most bands (8), one per
+    // frame at full size; only the last shows the whole image (the others keep it "reduced").
+    std::ofstream(dir / "script.json") << R"({"steps": [
+        {"action": "drag_light", "from": [0.3, 0.4], "to": [0.7, 0.6], "frames": 3},
+        {"action": "wait_idle"}]})";
+    const fs::path log = dir / "out.txt", csv = dir / "frames.csv";
+    ASSERT_EQ(run(view("--refine-band-ms 0.001 --input-script " + (dir / "script.json").string() + " --frame-log " + csv.string()), log), 0)
+        << readText(log);
+    std::vector<Row> bands;
+    for (const Row& r : readLog(csv))
+        if (r.phase == "idle refine" && r.drew && r.width == 320) bands.push_back(r);
+    ASSERT_EQ(bands.size(), 8u);
+    for (size_t k = 0; k + 1 < bands.size(); ++k) EXPECT_TRUE(bands[k].reduced) << "band " << k;
+    EXPECT_FALSE(bands.back().reduced);
+}
+
 TEST_F(ViewerInteraction, BadScriptIsRefusedWithOneLine) {
     std::ofstream(dir / "bad.json") << R"({"steps": [{"action": "zoom", "frames": 3}]})";
     const fs::path log = dir / "out.txt";
