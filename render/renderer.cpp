@@ -237,10 +237,12 @@ double Renderer::draw(const Shot& shot, const ShaderOptions& options, ImageRows 
     if (resized && top > 0) throw std::logic_error("Renderer::draw: a band of a new size must start at the top row");
     const Programs& p = programs(shot, options);
     const auto start = std::chrono::steady_clock::now();
+    // The image shown under the rows not drawn yet: kept while a banded frame is unfinished (a
+    // band sequence restarted before its end still has rows of neither image in the target).
     if (whole) {
         previous_ = {};
-    } else if (top == 0) {
-        previous_ = resized ? std::move(color_) : gl::Texture2D{};
+    } else if (resized && !previous_) {
+        previous_ = std::move(color_);
     }
     resizeTarget(width, height);
     bandY_ = whole ? 0 : height - bottom;

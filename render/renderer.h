@@ -114,7 +114,7 @@ private:
     int width_ = 0, height_ = 0;
     // A frame drawn band by band: GL rows [bandY_, bandY_ + bandHeight_) of this draw (height
     // < 0: all), the image rows drawn so far from the top, and the image before the first band
-    // (empty when that was of the same size: the target itself still holds it).
+    // (empty when that was of the same size and whole: the target itself still holds it).
     int bandY_ = 0, bandHeight_ = -1;
     int rowsDrawn_ = 0;
     gl::Texture2D previous_;

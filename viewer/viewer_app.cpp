@@ -632,9 +632,11 @@ int Viewer::run() {
             compiled = !renderer_->hasProgram(shot);
             // A full-size refine that would hold the window longer than the band budget is drawn
             // one band per frame, over the upscaled reduced image (not in --frames or continuous
-            // runs, which want whole frames).
+            // runs, which want whole frames; not flat shots, whose size is the pyramid's, not the
+            // window's).
             ImageRows rows;
-            if (factor == 1.0f && !compiled && drawn_ && options_.frames == 0 && !state_.continuous) {
+            if (factor == 1.0f && !compiled && drawn_ && options_.frames == 0 && !state_.continuous &&
+                shot.mode == ShotMode::Mesh) {
                 if (!banded_ || !sameImage(*banded_, shot)) {
                     banded_ = shot;
                     bandTop_ = 0;

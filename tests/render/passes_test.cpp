@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
+#include <vector>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -153,6 +154,47 @@ TEST(BandedDraw, BandsEqualOneWholeDrawBitForBit) {
         renderer.draw(reduced);
         EXPECT_THROW(renderer.draw(shot, {}, ImageRows{20, 45}), std::logic_error);
     }
+}
+
+// What present() shows while a banded frame is unfinished: the image before it under the rows
+// not drawn yet, also when the band sequence restarts before its end (the target's lower rows
+// then hold neither image).
+TEST(BandedDraw, PresentShowsTheImageBeforeUnderTheRowsNotDrawnYet) {
+    const Material m = makeTestMaterial({.resolution = 32, .levels = 4});
+    Renderer renderer(testing::osmesaContext());
+    renderer.setMaterial(m);
+    const gl::Api& gl = renderer.api();
+    constexpr int kWidth = 96, kHeight = 64;
+    gl::Texture2D window(gl);
+    window.allocate(GL_RGBA32F, kWidth, kHeight, 1);
+    gl::Framebuffer framebuffer(gl);
+    framebuffer.attachColor(window);
+    framebuffer.requireComplete();
+    auto presented = [&] {  // GL rows, bottom up
+        renderer.present(framebuffer.id(), kWidth, kHeight, 0.0f);
+        std::vector<float> rgba(size_t(kWidth) * kHeight * 4);
+        gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer.id());
+        gl.ReadPixels(0, 0, kWidth, kHeight, GL_RGBA, GL_FLOAT, rgba.data());
+        return rgba;
+    };
+    Shot shot;
+    shot.mesh = "plane";
+    shot.width = kWidth, shot.height = kHeight;
+    Shot reduced = shot;
+    reduced.width = 32, reduced.height = 21;
+    renderer.draw(reduced);
+    const std::vector<float> before = presented();
+    Shot relit = shot;
+    relit.light.intensity *= 2.5f;
+    renderer.draw(shot, {}, ImageRows{0, 20});
+    renderer.draw(shot, {}, ImageRows{20, 40});
+    renderer.draw(relit, {}, ImageRows{0, 20});  // restarted: rows 20-40 hold the first sequence's band
+    const std::vector<float> shown = presented();
+    const size_t row = size_t(kWidth) * 4;
+    for (int y = 0; y < kHeight - 20; ++y)  // window rows under the band drawn: the image before
+        ASSERT_EQ(std::memcmp(&shown[y * row], &before[y * row], row * sizeof(float)), 0) << "GL row " << y;
+    EXPECT_NE(std::memcmp(&shown[(kHeight - 20) * row], &before[(kHeight - 20) * row], 20 * row * sizeof(float)), 0)
+        << "the top 20 rows are the relit band's";
 }
 
 }  // namespace
