@@ -23,6 +23,8 @@
 #   l3, ol3 ... linear layers of the decoder / of the offset network (--layers, --offset-layers;
 #            l alone sets both)
 #   d1, d2 ...  level sampling: P(level s) ~ 2^(-N s) (--level-decay N) instead of uniform
+#   k256 ...  the query dataset with K buffers per level instead of 128 (datasets/NAME_q_k256 etc.,
+#            made by scripts/make-datasets.sh)
 # Results: out/ab/MATERIAL_ARM.neumip (material, training log .csv beside it).
 # Environment: BUILD (default build-train).
 set -euo pipefail
@@ -49,7 +51,7 @@ features_of() {  # MATERIAL: datasets/features/MATERIAL.exr, made from the datas
 }
 
 run_arm() {  # MATERIAL ARM
-    local material=$1 arm=$2 dataset="datasets/$1" loss=l1 extra=()
+    local material=$1 arm=$2 dataset="datasets/$1" loss=l1 extra=() buffers=""
     [ "$material" != specular ] || loss=mse+l1
     for option in ${arm//+/ }; do
         case $option in
@@ -68,10 +70,12 @@ run_arm() {  # MATERIAL ARM
             l[0-9]*) extra+=(--layers "${option#l}") ;;
             ol[0-9]*) extra+=(--offset-layers "${option#ol}") ;;
             d[0-9]*) extra+=(--level-decay "${option#d}") ;;
+            k[0-9]*) buffers="_$option" ;;
             feat) extra+=(--init-features "$(features_of "$material")") ;;
             *) echo "unknown recipe option $option" >&2; return 2 ;;
         esac
     done
+    dataset+=$buffers
     local out="out/ab/${material}_${arm//+/_}.neumip"
     local cmd=("$TRAIN" "$dataset" --out "$out" --name "${material}_${arm//+/_}" --seed 1 --threads 1
                --iterations 1000000 --batch 16384 --lr 3e-3 --final-lr 3e-4 --max-minutes "$minutes" --loss "$loss"

@@ -7,6 +7,7 @@
 #   datasets/NAME_qg query dataset as NAME_q, half of its buffers drawing ωi and ωo uniformly in solid
 #                    angle (2.5x as many directions below 20° of elevation)
 #   datasets/NAME    image dataset: 200 training + 40 held-out direction pairs at 256²
+#   datasets/NAME_q_kK (or _qg_kK, _qm_kK) a query dataset as above with K buffers per level instead of 128
 # both with directions on the projected disk of radius 0.995, SPP paths per pixel of the
 # low-discrepancy sampler, one indirect bounce, seed 1. The tool writes DIR.partial and renames
 # it to DIR when complete, so a reader never sees a half-written dataset.
@@ -38,7 +39,7 @@ images() {  # NAME SOURCE [OPTION...]
 
 queries() {  # NAME SOURCE [OPTION...]
     run "$REF" dataset "sources/$2.json" --out "datasets/$1" --kind queries \
-        --resolution 256 --buffers 128 --levels 8 --validation 40 --max-disk-radius 0.995 \
+        --resolution 256 --buffers "$buffers" --levels 8 --validation 40 --max-disk-radius 0.995 \
         --spp "$SPP" --bounces 1 --seed 1 --threads "$THREADS" "${@:3}"
 }
 
@@ -46,12 +47,14 @@ names=("$@")
 [ ${#names[@]} -gt 0 ] || names=(cliff_q cliff specular_q specular_qm specular wool_q wool_qg wool wool_twisted_q wool_twisted cobbles_q)
 for name in "${names[@]}"; do
     if [ "$name" = wool_twisted_wide ]; then images "$name" wool_twisted --max-disk-radius 0.99; continue; fi
-    material=${name%_q}; material=${material%_qm}; material=${material%_qg}
+    base=$name buffers=128
+    if [[ $name =~ ^(.*_q[mg]?)_k([0-9]+)$ ]]; then base=${BASH_REMATCH[1]} buffers=${BASH_REMATCH[2]}; fi
+    material=${base%_q}; material=${material%_qm}; material=${material%_qg}
     [ -f "sources/$material.json" ] || { echo "make-datasets: no source sources/$material.json" >&2; exit 1; }
     start=$(date +%s)
-    if [ "$name" = "${material}_qm" ]; then queries "$name" "$material" --mirror-fraction 0.5 --mirror-roughness 0.2
-    elif [ "$name" = "${material}_qg" ]; then queries "$name" "$material" --grazing-fraction 0.5
-    elif [ "$name" != "$material" ]; then queries "$name" "$material"
+    if [ "$base" = "${material}_qm" ]; then queries "$name" "$material" --mirror-fraction 0.5 --mirror-roughness 0.2
+    elif [ "$base" = "${material}_qg" ]; then queries "$name" "$material" --grazing-fraction 0.5
+    elif [ "$base" != "$material" ]; then queries "$name" "$material"
     else images "$name" "$material"; fi
     echo "make-datasets: datasets/$name: $(( $(date +%s) - start )) s" >&2
 done
