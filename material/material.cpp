@@ -123,6 +123,8 @@ void validateMaterial(const Material& m, const std::string& where) {
         if (m.offset->network.outputs() != layout::kOffsetOutputs)
             fail("offset.network", fmt::format("gives {} outputs, the ray depth is 1", m.offset->network.outputs()));
         if (!(m.offset->minCos > 0.0f && m.offset->minCos <= 1.0f)) fail("offset.min_cos", "must be in (0, 1]");
+        if (m.offset->steps < 1 || m.offset->steps > kMaxOffsetSteps)
+            fail("offset.steps", fmt::format("must be in 1..{}", kMaxOffsetSteps));
     }
     auto finiteNetwork = [&](const Mlp& mlp, const std::string& name) {
         for (size_t k = 0; k < mlp.layers.size(); ++k) {
@@ -157,10 +159,12 @@ Material loadMaterial(const fs::path& folder) {
 
     const JsonField offset = root["offset"];
     if (!offset.isNull()) {
-        offset.onlyKeys({"file", "resolution", "levels", "channels", "min_cos", "network"});
+        if (version < 3) offset.onlyKeys({"file", "resolution", "levels", "channels", "min_cos", "network"});
+        else offset.onlyKeys({"file", "resolution", "levels", "channels", "min_cos", "network", "steps"});
         OffsetModule o;
         o.texture = readPyramid(folder, offset);
         o.minCos = float(offset["min_cos"].number());
+        if (version >= 3) o.steps = offset["steps"].integer();
         o.network = readNetwork(offset["network"]);
         m.offset = std::move(o);
     }
@@ -214,6 +218,7 @@ void saveMaterial(const Material& m, const fs::path& folder, bool half) {
                        {"levels", m.offset->texture.levelCount()},
                        {"channels", m.offset->texture.channels},
                        {"min_cos", m.offset->minCos},
+                       {"steps", m.offset->steps},
                        {"network", networkJson(m.offset->network)}};
         writeMipmappedExr(folder / "offset.exr", m.offset->texture.levels, "O", half);
     } else {

@@ -14,8 +14,9 @@
 namespace neumip {
 
 // Version 2 adds decoder.inputs and decoder.cosine_factored; version 1 files mean
-// ["wi", "wo"] and false, and still load.
-inline constexpr int kMaterialVersion = 2;
+// ["wi", "wo"] and false, and still load. Version 3 adds offset.steps; older files mean 1.
+inline constexpr int kMaterialVersion = 3;
+inline constexpr int kMaxOffsetSteps = 8;
 
 struct MaterialError : std::runtime_error {
     using std::runtime_error::runtime_error;
@@ -60,6 +61,10 @@ struct OffsetModule {
     LatentPyramid texture;   // level 0 trained, coarser levels by buildMipChain
     float minCos = 0.6f;     // the 0.6 of H: u' = u + r (ωo.x, ωo.y) / max(ωo.z, min_cos)
     Mlp network;             // [T_off(u), ωo.x, ωo.y] -> r
+    // Fixed-point steps of u' = u + r(T_off(u')) d: u_0 = u, u_{k+1} = u + r(T_off(u_k), ωo) d
+    // with d = (ωo.x, ωo.y) / max(ωo.z, min_cos). 1 is the paper's single step; more let the
+    // depth be read where the ray lands, as parallax occlusion mapping refines its hit.
+    int steps = 1;
 };
 
 struct Material {

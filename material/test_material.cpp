@@ -82,6 +82,7 @@ Material makeTestMaterial(const TestMaterialOptions& o) {
                                        o.offsetHiddenLayers > 0 ? o.offsetHiddenLayers : o.hiddenLayers,
                                        layout::kOffsetOutputs), 0.03f, random);
         off.network.layers.back().bias[0] = -0.02f;
+        off.steps = o.offsetSteps;
         m.offset = std::move(off);
     }
     m.decoderLayout = o.decoderLayout;

@@ -16,6 +16,7 @@ struct TestMaterialOptions {
     int offsetHidden = 0; // width of the offset network's hidden layers; 0: `hidden`
     int hiddenLayers = 3; // 4 linear layers in all, as in the paper
     int offsetHiddenLayers = 0; // hidden layers of the offset network; 0: `hiddenLayers`
+    int offsetSteps = 1;  // fixed-point steps of the offset (OffsetModule::steps)
     uint32_t seed = 1;
     DecoderLayout decoderLayout;  // the decoder's direction inputs and cosine factor
 };

@@ -15,8 +15,12 @@ float offsetDepth(const OffsetModule& offset, glm::vec2 uv, float level, glm::ve
 }
 
 glm::vec2 offsetUv(const OffsetModule& offset, glm::vec2 uv, float level, glm::vec3 wo) {
-    const float r = offsetDepth(offset, uv, level, wo);
-    return uv + r * glm::vec2(wo.x, wo.y) / offsetCosine(wo.z, offset.minCos);
+    glm::vec2 lookup = uv;
+    for (int step = 0; step < offset.steps; ++step) {
+        const float r = offsetDepth(offset, lookup, level, wo);
+        lookup = uv + r * glm::vec2(wo.x, wo.y) / offsetCosine(wo.z, offset.minCos);
+    }
+    return lookup;
 }
 
 }  // namespace neumip

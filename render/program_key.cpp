@@ -62,6 +62,7 @@ MaterialIdentity identifyMaterial(const Material& m) {
     if (m.offset) {
         h.add(m.offset->texture);
         h.add(m.offset->minCos);
+        h.add(m.offset->steps);
         h.add(m.offset->network);
     }
     return {h.value(), false, m.pyramid.channels, m.pyramid.levelCount(), m.offset.has_value()};

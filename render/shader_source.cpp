@@ -198,8 +198,9 @@ ShaderSources generateShaders(const Material& m, const Shot& shot, const ShaderO
     f += textureSetGlsl("uPyramid", layout::rgbaTextures(m.pyramid.channels), "samplePyramid", "LATENT_TEXTURES");
     if (hasOffset) {
         const OffsetModule& off = *m.offset;
-        f += fmt::format("#define OFFSET_TEXTURES {}\n#define OFFSET_LEVELS {}\n#define OFFSET_MIN_COS {}\n",
-                         layout::rgbaTextures(off.texture.channels), off.texture.levelCount(), glslFloat(off.minCos));
+        f += fmt::format("#define OFFSET_TEXTURES {}\n#define OFFSET_LEVELS {}\n#define OFFSET_MIN_COS {}\n#define OFFSET_STEPS {}\n",
+                         layout::rgbaTextures(off.texture.channels), off.texture.levelCount(), glslFloat(off.minCos),
+                         off.steps);
         std::vector<std::string> in = latentInputs("t", off.texture.channels);
         in.insert(in.end(), {"wo.x", "wo.y"});
         f += generateNetwork(off.network, "float offsetNetwork(vec4 t[OFFSET_TEXTURES], vec2 wo)", in, {"float r ="},

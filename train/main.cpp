@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "material/material.h"
 #include "train/bench.h"
 #include "train/trainer.h"
 
@@ -41,6 +42,9 @@ int main(int argc, char** argv) {
         ->capture_default_str()->check(CLI::Range(1, 16));
     app.add_option("--offset-layers", o.model.offsetLayers, "linear layers of the offset network (0: --layers)")
         ->capture_default_str()->check(CLI::Range(0, 16));
+    app.add_option("--offset-steps", o.model.offsetSteps,
+                   "fixed-point steps of the offset: the depth read again where the previous step landed (1: the paper's)")
+        ->capture_default_str()->check(CLI::Range(1, neumip::kMaxOffsetSteps));
     app.add_option("--iterations", o.iterations, "training steps")->capture_default_str()->check(CLI::PositiveNumber);
     app.add_option("--batch", o.batch, "queries per step")->capture_default_str()->check(CLI::Range(1, 1 << 22));
     app.add_option("--lr", o.learningRate, "Adam learning rate")->capture_default_str()->check(CLI::PositiveNumber);

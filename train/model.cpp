@@ -229,10 +229,13 @@ torch::Tensor NeuMipModel::forward(const QueryBatch& q, bool nonNegative) {
     auto woxy = q.wo.slice(1, 0, 2);
     if (options_.offset) {
         auto offLevel = torch::clamp_max(q.level, float(options_.offsetLevels - 1)).contiguous();
-        auto tOff = trilinearLookup(offsetLevels(), q.uv, offLevel);
-        auto r = offsetNetwork_->forward(torch::cat({tOff, woxy}, 1));
         auto cosine = torch::clamp_min(q.wo.slice(1, 2, 3), options_.minCos);
-        uv = (q.uv + r * woxy / cosine).contiguous();
+        const std::vector<torch::Tensor> offsetTexture = offsetLevels();
+        for (int step = 0; step < options_.offsetSteps; ++step) {
+            auto tOff = trilinearLookup(offsetTexture, uv, offLevel);
+            auto r = offsetNetwork_->forward(torch::cat({tOff, woxy}, 1));
+            uv = (q.uv + r * woxy / cosine).contiguous();
+        }
     }
     std::vector<torch::Tensor> levels = pyramid_;
     if (pyramidBlurSigma > 0.0)
@@ -265,6 +268,7 @@ Material NeuMipModel::toMaterial(const std::string& name, float baseRadius) {
         torch::NoGradGuard guard;
         off.texture = buildMipChain(exportTexture(offsetLevels()[0], options_.resolution), options_.offsetLevels);
         off.minCos = options_.minCos;
+        off.steps = options_.offsetSteps;
         off.network = exportMlp(offsetNetwork_);
         m.offset = std::move(off);
     }
@@ -293,6 +297,7 @@ void NeuMipModel::loadFrom(const Material& material) {
         }
         importMlp(offsetNetwork_, material.offset->network, "offset network");
         options_.minCos = material.offset->minCos;
+        options_.offsetSteps = material.offset->steps;
         setOffsetFrozen(true);  // the material's texture is final: no curriculum blur
     }
     if (material.decoderLayout != options_.decoderLayout)

@@ -32,6 +32,7 @@ struct ModelOptions {
     int offsetLayers = 0;    // linear layers of the offset network; 0: `layers`
     int offsetDepth() const { return offsetLayers > 0 ? offsetLayers : layers; }
     float minCos = 0.6f;     // the 0.6 of H (NEUMIP.md §4)
+    int offsetSteps = 1;     // fixed-point steps of the offset (material.json offset.steps)
     DecoderLayout decoderLayout;  // the decoder's direction inputs and whether cos θi is factored out
 };
 

@@ -1,6 +1,6 @@
 // The model layout in the file (material/layout.h, NEUMIP.md §5-6): version 2 declares the
 // decoder's direction inputs and the factored-out cosine; version 1 files keep loading with the
-// defaults; unknown keys are refused.
+// defaults; version 3 adds the offset's fixed-point steps (older files: 1); unknown keys are refused.
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -45,7 +45,7 @@ TEST(MaterialLayout, Version2RoundTripsInputsAndCosineFactor) {
     const fs::path dir = scratch("v2");
     saveMaterial(makeTestMaterial(o), dir, false);
     const json j = readJson(dir / "material.json");
-    EXPECT_EQ(j["version"], 2);
+    EXPECT_EQ(j["version"], 3);
     EXPECT_EQ(j["decoder"]["inputs"], json::array({"half", "wi", "wo"}));
     EXPECT_EQ(j["decoder"]["cosine_factored"], true);
     const Material m = loadMaterial(dir);
@@ -53,11 +53,29 @@ TEST(MaterialLayout, Version2RoundTripsInputsAndCosineFactor) {
     EXPECT_EQ(m.decoder.inputs(), 6 + 7);
 }
 
+TEST(MaterialLayout, Version3RoundTripsOffsetSteps) {
+    const fs::path dir = scratch("v3");
+    saveMaterial(makeTestMaterial({.resolution = 16, .levels = 3, .offsetSteps = 2}), dir, false);
+    EXPECT_EQ(readJson(dir / "material.json")["offset"]["steps"], 2);
+    EXPECT_EQ(loadMaterial(dir).offset->steps, 2);
+}
+
+TEST(MaterialLayout, Version2MeansOneOffsetStep) {
+    const fs::path dir = scratch("v2-steps");
+    saveMaterial(makeTestMaterial({.resolution = 16, .levels = 3, .offsetSteps = 2}), dir, false);
+    json j = readJson(dir / "material.json");
+    j["version"] = 2;
+    j["offset"].erase("steps");
+    writeJson(dir / "material.json", j);
+    EXPECT_EQ(loadMaterial(dir).offset->steps, 1);
+}
+
 TEST(MaterialLayout, Version1MeansWiWoAndNoFactor) {
     const fs::path dir = scratch("v1");
     saveMaterial(makeTestMaterial({.resolution = 16, .levels = 3}), dir, false);
     json j = readJson(dir / "material.json");
     j["version"] = 1;
+    j["offset"].erase("steps");
     j["decoder"].erase("inputs");
     j["decoder"].erase("cosine_factored");
     writeJson(dir / "material.json", j);
@@ -88,7 +106,11 @@ TEST(MaterialLayout, RefusesWhatDoesNotFit) {
     expectRefused([](json& j) { j["decoder"]["inputs"] = json::array(); }, "decoder.inputs");
     expectRefused([](json& j) { j["decoder"]["cosine_factored"] = "yes"; }, "decoder.cosine_factored");
     expectRefused([](json& j) { j["decoder"].erase("cosine_factored"); }, "decoder.cosine_factored");
-    expectRefused([](json& j) { j["version"] = 3; }, "\"version\"");
+    expectRefused([](json& j) { j["version"] = 4; }, "\"version\"");
+    expectRefused([](json& j) { j["offset"]["steps"] = 0; }, "offset.steps");
+    expectRefused([](json& j) { j["offset"]["steps"] = kMaxOffsetSteps + 1; }, "offset.steps");
+    expectRefused([](json& j) { j["offset"].erase("steps"); }, "offset.steps");
+    expectRefused([](json& j) { j["version"] = 2; }, "\"offset.steps\": unknown key");
 }
 
 }  // namespace

@@ -103,6 +103,25 @@ TEST(GlVsCpu, DeclaredDecoderInputsAndFactoredCosineMatch) {
     EXPECT_GT(brightest, 0.05f) << "the comparison needs lit pixels";
 }
 
+TEST(GlVsCpu, OffsetStepsMatch) {
+    // A version-3 offset of three fixed-point steps, at views from the normal down to 10°
+    // elevation, where the later steps move the lookup most.
+    TestMaterialOptions o;
+    o.offsetSteps = 3;
+    const Material m = loadedTestMaterial(o, "steps");
+    ASSERT_EQ(m.offset->steps, 3);
+    Renderer renderer(osmesaContext());
+    renderer.setMaterial(m);
+    const struct { glm::vec2 wi, wo; float level; } cases[] = {
+        {{0.3f, 0.2f}, {0.0f, 0.0f}, 0.0f}, {{-0.6f, 0.1f}, {0.6f, -0.5f}, 0.0f}, {{0.2f, 0.4f}, {-0.98f, 0.05f}, 1.5f},
+        {{0.0f, -0.5f}, {0.3f, 0.9f}, 3.0f},
+    };
+    for (const auto& c : cases) {
+        const FlatComparison r = compareFlatShot(renderer, m, c.wi, c.wo, c.level);
+        EXPECT_LT(r.worst, kFlatTolerance) << "level " << c.level << " wo " << c.wo.x << "," << c.wo.y;
+    }
+}
+
 TEST(GlVsCpu, ShippedTrainedMaterialsMatchInTextureSpace) {
     namespace fs = std::filesystem;
     int checked = 0;

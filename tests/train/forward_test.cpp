@@ -7,6 +7,7 @@
 
 #include "material/test_material.h"
 #include "model/evaluate.h"
+#include "model/offset.h"
 #include "scene/footprint.h"
 #include "train/model.h"
 
@@ -25,6 +26,7 @@ ModelOptions optionsOf(const Material& m) {
         o.minCos = m.offset->minCos;
         o.offsetHidden = m.offset->network.layers.front().outputs;
         o.offsetLayers = int(m.offset->network.layers.size());
+        o.offsetSteps = m.offset->steps;
     }
     o.hidden = m.decoder.layers.front().outputs;
     o.layers = int(m.decoder.layers.size());
@@ -115,6 +117,26 @@ TEST(TrainerForward, EqualsPlainEvaluationWithNetworksOfDifferentDepths) {
     const Material m = makeTestMaterial(o);
     ASSERT_EQ(m.decoder.layers.size(), 3u);
     ASSERT_EQ(m.offset->network.layers.size(), 4u);
+    compareAtRandomQueries(m);
+}
+
+TEST(TrainerForward, EqualsPlainEvaluationWithThreeOffsetSteps) {
+    TestMaterialOptions o;
+    o.resolution = 32;
+    o.levels = 4;
+    o.seed = 5;
+    o.offsetSteps = 3;
+    const Material m = makeTestMaterial(o);
+    // The steps matter: some lookups move when the depth is read again where the first step landed.
+    Material oneStep = m;
+    oneStep.offset->steps = 1;
+    int moved = 0;
+    for (int k = 0; k < 64; ++k) {
+        const glm::vec2 uv(0.013f * k, 0.029f * k);
+        const glm::vec3 wo = glm::normalize(glm::vec3(0.7f, -0.4f, 0.35f));
+        moved += glm::distance(offsetUv(*m.offset, uv, 0.0f, wo), offsetUv(*oneStep.offset, uv, 0.0f, wo)) > 1e-4f;
+    }
+    EXPECT_GT(moved, 32);
     compareAtRandomQueries(m);
 }
 
