@@ -1,0 +1,56 @@
+#!/usr/bin/env python3
+"""Where a material's level-0 held-out error is: per held-out direction pair of its dataset.
+
+Renders every held-out pair of DATASET flat at level 0 with neumip-capture (the GL renderer,
+one pixel per texel, exactly what the trainer validates), compares it with the pair's image and
+prints the pairs that hold the most squared error, with their light and view elevations, and the
+share of the error held by the pairs with a direction below --low degrees.
+
+    scripts/heldout_error_by_pair.py materials/wool.neumip datasets/wool_qg
+Environment: BUILD (default build) holds app/neumip-capture.
+"""
+import argparse
+import json
+import math
+import os
+import subprocess
+import tempfile
+
+import numpy as np
+import OpenImageIO as oiio
+
+
+def read_rgb(path):
+    return oiio.ImageBuf(path).get_pixels(oiio.FLOAT)[..., :3].astype(np.float64)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("material")
+    parser.add_argument("dataset")
+    parser.add_argument("--top", type=int, default=8, help="pairs listed")
+    parser.add_argument("--low", type=float, default=20.0, help="elevation (degrees) counted as low")
+    a = parser.parse_args()
+    capture = os.path.join(os.environ.get("BUILD", "build"), "app", "neumip-capture")
+    index = json.load(open(os.path.join(a.dataset, "dataset.json")))
+    pairs = [p for p in index["pairs"] if p["split"] == "validation"]
+    with tempfile.TemporaryDirectory() as tmp:
+        shots = [{"name": f"pair{k:03d}", "mode": "flat", "wi": p["wi"][:2], "wo": p["wo"][:2], "level": 0,
+                  "output": os.path.join(tmp, f"pair{k:03d}.exr")} for k, p in enumerate(pairs)]
+        scene = os.path.join(tmp, "pairs.json")
+        json.dump({"defaults": {"material": os.path.abspath(a.material)}, "shots": shots}, open(scene, "w"))
+        subprocess.run([capture, scene], check=True, stdout=subprocess.DEVNULL)
+        mse = np.array([np.mean((read_rgb(s["output"]) - read_rgb(os.path.join(a.dataset, p["image"]))) ** 2)
+                        for s, p in zip(shots, pairs)])
+    elevation = lambda v: math.degrees(math.asin(min(1.0, v[2])))
+    total = mse.sum()
+    print(f"{a.material} on {len(pairs)} held-out pairs of {a.dataset}: level 0 PSNR {10 * math.log10(len(pairs) / total):.2f} dB")
+    print("pair  share  light elev  view elev")
+    for k in np.argsort(-mse)[: a.top]:
+        print(f"{k:4d} {100 * mse[k] / total:5.1f} % {elevation(pairs[k]['wi']):9.1f}° {elevation(pairs[k]['wo']):9.1f}°")
+    low = [min(elevation(p["wi"]), elevation(p["wo"])) < a.low for p in pairs]
+    print(f"pairs with a direction below {a.low:g}°: {sum(low)}, holding {100 * mse[low].sum() / total:.1f} % of the error")
+
+
+if __name__ == "__main__":
+    main()
