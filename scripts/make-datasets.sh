@@ -12,7 +12,7 @@
 # low-discrepancy sampler, one indirect bounce, seed 1. The tool writes DIR.partial and renames
 # it to DIR when complete, so a reader never sees a half-written dataset.
 #
-#   scripts/make-datasets.sh                      # all eleven: cliff_q cliff specular_q specular_qm specular wool_q wool_qg ... cobbles_q
+#   scripts/make-datasets.sh                      # all sixteen: the five the shipped materials train on, then cliff_q cliff ...
 #   scripts/make-datasets.sh wool cliff_q         # only these (NAME: image, NAME_q: query dataset)
 #   scripts/make-datasets.sh wool_twisted_wide    # the older wool_twisted image dataset, radius 0.99
 #
@@ -44,7 +44,10 @@ queries() {  # NAME SOURCE [OPTION...]
 }
 
 names=("$@")
-[ ${#names[@]} -gt 0 ] || names=(cliff_q cliff specular_q specular_qm specular wool_q wool_qg wool wool_twisted_q wool_twisted cobbles_q)
+# Default: the datasets scripts/train-materials.sh trains the shipped materials on, then the others
+# the A/Bs of docs/training.md used.
+[ ${#names[@]} -gt 0 ] || names=(cliff_q_k256 specular_qm wool_qg_k256 wool_twisted_q_k256 cobbles_q_k256
+                                 cliff_q cliff specular_q specular wool_q wool_qg wool wool_twisted_q wool_twisted cobbles_q)
 for name in "${names[@]}"; do
     if [ "$name" = wool_twisted_wide ]; then images "$name" wool_twisted --max-disk-radius 0.99; continue; fi
     base=$name buffers=128

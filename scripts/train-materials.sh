@@ -36,8 +36,9 @@ COMMON="--resolution 256 --base-radius 0.5 --levels 8 --seed 1 --threads $THREAD
 COMMON+=" --iterations 1000000 --batch 16384 --lr 3e-3 --final-lr 3e-4"
 RECIPE=${RECIPE:---loss log --cosine-factored --pyramid-curriculum --level-decay 1}
 
-declare -A DATASET=([cliff]=cliff_q [specular]=specular_qm [wool]=wool_qg [wool_twisted]=wool_twisted_q
-                    [wool_twisted_nooffset]=wool_twisted_q [cobbles]=cobbles_q)
+# 256 query buffers per level (docs/training.md, "Query buffers per level"); specular keeps 128.
+declare -A DATASET=([cliff]=cliff_q_k256 [specular]=specular_qm [wool]=wool_qg_k256 [wool_twisted]=wool_twisted_q_k256
+                    [wool_twisted_nooffset]=wool_twisted_q_k256 [cobbles]=cobbles_q_k256)
 # specular trains on its mirror-sampled query dataset (docs/training.md, "Mirror-sampled queries").
 declare -A EXTRA=([cliff]="$RECIPE" [specular]="$RECIPE" [wool]="$RECIPE"
                   [wool_twisted]="$RECIPE" [wool_twisted_nooffset]="$RECIPE --no-offset" [cobbles]="$RECIPE")
