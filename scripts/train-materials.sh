@@ -11,8 +11,8 @@
 # run then gets the same share, and the budgets are training-time budgets; JOBS=N: at most N
 # at a time, the next starting when one ends), HIDDEN (network
 # width, default 32; specular 25), OFFSET_HIDDEN (the offset network's width, default 16;
-# specular 25), RECIPE (default "--loss log --cosine-factored --pyramid-curriculum --level-decay 1"), MINUTES_ALL (one budget
-# for all).
+# specular 25), RECIPE (default "--loss log --cosine-factored --pyramid-curriculum --level-decay 1
+# --decoder-inputs wi wo half"), MINUTES_ALL (one budget for all).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${BUILD:-build-train}
@@ -34,7 +34,8 @@ HIDDEN=${HIDDEN:-32}
 OFFSET_HIDDEN=${OFFSET_HIDDEN:-16}
 COMMON="--resolution 256 --base-radius 0.5 --levels 8 --seed 1 --threads $THREADS"
 COMMON+=" --iterations 1000000 --batch 16384 --lr 3e-3 --final-lr 3e-4"
-RECIPE=${RECIPE:---loss log --cosine-factored --pyramid-curriculum --level-decay 1}
+# The half vector as a third decoder input (docs/training.md, "Half vector, measured again").
+RECIPE=${RECIPE:---loss log --cosine-factored --pyramid-curriculum --level-decay 1 --decoder-inputs wi wo half}
 
 # 256 query buffers per level (docs/training.md, "Query buffers per level"); specular keeps 128.
 declare -A DATASET=([cliff]=cliff_q_k256 [specular]=specular_qm [wool]=wool_qg_k256 [wool_twisted]=wool_twisted_q_k256
