@@ -7,21 +7,17 @@ prints the pairs that hold the most squared error, with their light and view ele
 share of the error held by the pairs with a direction below --low degrees.
 
     scripts/heldout_error_by_pair.py materials/wool.neumip datasets/wool_qg
-Environment: BUILD (default build) holds app/neumip-capture.
+Environment: BUILD (default build) holds app/neumip-capture; CAPTURE_BACKEND (default auto).
 """
 import argparse
 import json
 import math
 import os
-import subprocess
 import tempfile
 
 import numpy as np
-import OpenImageIO as oiio
 
-
-def read_rgb(path):
-    return oiio.ImageBuf(path).get_pixels(oiio.FLOAT)[..., :3].astype(np.float64)
+from make_card import capture_binary, capture_flat_shots, read_exr
 
 
 def main():
@@ -31,16 +27,14 @@ def main():
     parser.add_argument("--top", type=int, default=8, help="pairs listed")
     parser.add_argument("--low", type=float, default=20.0, help="elevation (degrees) counted as low")
     a = parser.parse_args()
-    capture = os.path.join(os.environ.get("BUILD", "build"), "app", "neumip-capture")
+    capture = capture_binary("build")
     index = json.load(open(os.path.join(a.dataset, "dataset.json")))
     pairs = [p for p in index["pairs"] if p["split"] == "validation"]
-    with tempfile.TemporaryDirectory() as tmp:
-        shots = [{"name": f"pair{k:03d}", "mode": "flat", "wi": p["wi"][:2], "wo": p["wo"][:2], "level": 0,
+    with tempfile.TemporaryDirectory(prefix="neumip-pairs-") as tmp:
+        shots = [{"name": f"pair{k:03d}", "wi": p["wi"][:2], "wo": p["wo"][:2], "level": 0,
                   "output": os.path.join(tmp, f"pair{k:03d}.exr")} for k, p in enumerate(pairs)]
-        scene = os.path.join(tmp, "pairs.json")
-        json.dump({"defaults": {"material": os.path.abspath(a.material)}, "shots": shots}, open(scene, "w"))
-        subprocess.run([capture, scene], check=True, stdout=subprocess.DEVNULL)
-        mse = np.array([np.mean((read_rgb(s["output"]) - read_rgb(os.path.join(a.dataset, p["image"]))) ** 2)
+        capture_flat_shots(capture, a.material, {}, shots, tmp)
+        mse = np.array([np.mean((read_exr(s["output"]) - read_exr(os.path.join(a.dataset, p["image"]))) ** 2)
                         for s, p in zip(shots, pairs)])
     elevation = lambda v: math.degrees(math.asin(min(1.0, v[2])))
     total = mse.sum()

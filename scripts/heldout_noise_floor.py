@@ -14,20 +14,9 @@ import argparse
 import json
 
 import numpy as np
-import OpenImageIO as oiio
 
-
-def read_rgb(path):
-    return oiio.ImageBuf(path).get_pixels(oiio.FLOAT)[..., :3].astype(np.float64)
-
-
-def periodic_blur(image, sigma):
-    if sigma <= 0:
-        return image
-    f = np.fft.fftfreq(image.shape[0])
-    g = np.exp(-2 * (np.pi * f * sigma) ** 2)
-    kernel = g[:, None] * g[None, :]
-    return np.stack([np.real(np.fft.ifft2(np.fft.fft2(image[..., c]) * kernel)) for c in range(3)], -1)
+# The trainer's blur (imaging/periodic_blur.cpp's kernel) and the EXR reader of the material card.
+from make_card import periodic_blur, read_exr
 
 
 def held_out(folder):
@@ -51,7 +40,7 @@ def main():
     sigma0 = index["base_radius"]
     sse = np.zeros(a.levels)
     for p, q in zip(pairs, truth_pairs):
-        x, y = read_rgb(a.dataset + "/" + p["image"]), read_rgb(a.truth + "/" + q["image"])
+        x, y = read_exr(a.dataset + "/" + p["image"]), read_exr(a.truth + "/" + q["image"])
         for s in range(a.levels):
             blur = np.sqrt((sigma0 * 2**s) ** 2 - sigma0**2)
             sse[s] += np.mean((periodic_blur(x, blur) - periodic_blur(y, blur)) ** 2)

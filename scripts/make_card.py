@@ -94,6 +94,32 @@ def pick_pair(pairs, index):
     return 0, held_out[0]
 
 
+def capture_binary(default_build):
+    """neumip-capture of the build folder $BUILD (default `default_build`), which must be built."""
+    build = os.environ.get("BUILD", default_build)
+    capture = os.path.join(build, "app", "neumip-capture")
+    if not os.access(capture, os.X_OK):
+        die(f"{capture} not built (cmake -S . -B {build} -DCMAKE_BUILD_TYPE=Release && "
+            f"cmake --build {build} --target neumip-capture)")
+    return capture
+
+
+def capture_flat_shots(capture, material, defaults, shots, folder):
+    """Renders flat-mode `shots` (each with its "output") of `material` with `capture`, the scene
+    written into `folder`; the backend is $CAPTURE_BACKEND (default auto)."""
+    scene = {"defaults": {"material": os.path.abspath(material), "mode": "flat", "frames": 1, **defaults},
+             "shots": shots}
+    scene_path = os.path.join(folder, "flat_scene.json")
+    with open(scene_path, "w") as f:
+        json.dump(scene, f, indent=1)
+    cmd = [capture, "--backend", os.environ.get("CAPTURE_BACKEND", "auto"), scene_path]
+    print("+ " + " ".join(cmd), flush=True)
+    r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    if r.returncode != 0:
+        sys.stderr.write(r.stdout)
+        die(f"neumip-capture failed (status {r.returncode}) on {scene_path}")
+
+
 def fmt(x, digits=2):
     return "–" if x is None else f"{x:.{digits}f}"
 
@@ -130,30 +156,14 @@ def main():
     if int(material["pyramid"]["resolution"]) != res:
         die(f"{material_json}: pyramid resolution {material['pyramid']['resolution']}, dataset {res}")
 
-    build = os.environ.get("BUILD", "build-gl")
-    capture = os.path.join(build, "app", "neumip-capture")
-    if not os.access(capture, os.X_OK):
-        die(f"{capture} not built (cmake -S . -B {build} -DCMAKE_BUILD_TYPE=Release && "
-            f"cmake --build {build} --target neumip-capture)")
-
+    capture = capture_binary("build-gl")
     references, renders = [], []
     with tempfile.TemporaryDirectory(prefix="neumip-card-") as tmp:
         shots = []
         for s in args.levels:
             shots.append({"name": f"level{s}", "level": s, "output": os.path.join(tmp, f"level{s}.exr")})
-        scene = {"defaults": {"material": os.path.abspath(args.material), "mode": "flat",
-                              "wi": [pair["wi"][0], pair["wi"][1]], "wo": [pair["wo"][0], pair["wo"][1]],
-                              "frames": 1},
-                 "shots": shots}
-        scene_path = os.path.join(tmp, "card_scene.json")
-        with open(scene_path, "w") as f:
-            json.dump(scene, f, indent=1)
-        cmd = [capture, "--backend", os.environ.get("CAPTURE_BACKEND", "auto"), scene_path]
-        print("+ " + " ".join(cmd), flush=True)
-        r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-        if r.returncode != 0:
-            sys.stderr.write(r.stdout)
-            die(f"neumip-capture failed (status {r.returncode}) on {scene_path}")
+        capture_flat_shots(capture, args.material, {"wi": [pair["wi"][0], pair["wi"][1]],
+                                                     "wo": [pair["wo"][0], pair["wo"][1]]}, shots, tmp)
         for s, shot in zip(args.levels, shots):
             sigma_s = sigma0 * 2.0 ** s
             references.append(periodic_blur(sigma_image, math.sqrt(max(sigma_s ** 2 - sigma0 ** 2, 0.0))))
