@@ -7,9 +7,11 @@
 #
 # Environment: BUILD (build folder holding train/neumip-train, default build-train), THREADS
 # (default 1: measured faster than 2 on this machine, docs/training.md), PARALLEL=1 (train all
-# at once, one thread each, each with its log in out/train-NAME.log: on a 2-core machine every
-# run then gets the same share, and the budgets are training-time budgets; JOBS=N: at most N
-# at a time, the next starting when one ends), HIDDEN (network
+# at once, one thread each, each with its log in out/train-NAME.log: every run then gets the
+# same share, and the budgets are training-time budgets; JOBS=N: at most N at a time, the next
+# starting when one ends; the shipped materials are trained without it, one after another:
+# alone on this machine a 20-minute run makes ~2x the steps of three at a time,
+# docs/training.md "Shipped materials"), HIDDEN (network
 # width, default 32; specular 25), OFFSET_HIDDEN (the offset network's width, default 16;
 # specular 25), RECIPE (default "--loss log --cosine-factored --pyramid-curriculum --level-decay 1
 # --decoder-inputs wi wo half"), MINUTES_ALL (one budget for all).
