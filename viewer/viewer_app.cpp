@@ -31,6 +31,7 @@
 #include "viewer/material_slot.h"
 #include "viewer/orbit_camera.h"
 #include "viewer/panel.h"
+#include "viewer/refine_cost.h"
 #include "viewer/rolling_median.h"
 #include "viewer/screenshot.h"
 #include "viewer/viewer_state.h"
@@ -214,6 +215,7 @@ private:
     // next band's first row and the rows per band.
     std::optional<Shot> banded_;
     int bandTop_ = 0, bandRows_ = 0;
+    RefineCost<ProgramKey> refineCost_;
     int lastFbWidth_ = 0, lastFbHeight_ = 0;  // a window being resized counts as input
     // Background compile: the worker warms programs (and loads materials); until then the old
     // program (and the old material) is drawn.
@@ -439,13 +441,11 @@ bool Viewer::mustDraw(const Shot& shot) const {
 }
 
 int Viewer::refineBandRows(const Shot& shot) const {
-    // The full-size draw's cost, scaled from the last draw by the pixel count (its size was
-    // usually the interactive scale's); a band of options_.refineBandMs or less, at most kMaxBands.
-    constexpr int kMaxBands = 8;
+    // The full-size draw's cost, scaled by the pixel count from the shot's program's last draw
+    // (usually at the interactive scale), else from the last draw of any program.
     const double drawnPixels = double(std::max(1, drawn_->width)) * std::max(1, drawn_->height);
-    const double estimateMs = renderer_->lastDraw().drawMs * double(shot.width) * shot.height / drawnPixels;
-    const int bands = std::clamp(int(std::ceil(estimateMs / options_.refineBandMs)), 1, kMaxBands);
-    return (shot.height + bands - 1) / bands;
+    return refineCost_.bandRows(renderer_->programKey(shot), shot.width, shot.height, options_.refineBandMs,
+                                renderer_->lastDraw().drawMs / drawnPixels);
 }
 
 bool Viewer::drawFrame(const Shot& shot, ImageRows rows) {
@@ -646,6 +646,9 @@ int Viewer::run() {
             }
             if (rows.bottom < 0) banded_.reset();
             drew = drawFrame(shot, rows);
+            if (drew && !compiled)  // a compiling draw's time includes the compile and JIT
+                refineCost_.record(renderer_->programKey(shot), renderer_->lastDraw().drawMs, shot.width,
+                                   rows.bottom < 0 ? shot.height : rows.bottom - rows.top);
             if (banded_) {
                 bandTop_ = rows.bottom;
                 if (!drew || bandTop_ >= shot.height) banded_.reset();

@@ -2,7 +2,7 @@
 # The math tests need none of the image libraries: --as-needed drops the ~270 shared libraries
 # OpenImageIO would load at every start (about a second each on this machine, per test).
 add_executable(viewer_math_tests input_test.cpp light_mapping_test.cpp orbit_camera_test.cpp rolling_median_test.cpp
-               interaction_scale_test.cpp frame_log_test.cpp input_script_test.cpp)
+               interaction_scale_test.cpp frame_log_test.cpp input_script_test.cpp refine_cost_test.cpp)
 target_link_libraries(viewer_math_tests PRIVATE neumip_viewer_core GTest::gtest_main)
 target_link_options(viewer_math_tests PRIVATE -Wl,--as-needed)
 gtest_discover_tests(viewer_math_tests TEST_PREFIX viewer. DISCOVERY_TIMEOUT 60)
