@@ -140,7 +140,7 @@ TEST(ViewerStartup, BadMaterialIsAClearError) {
     if (!haveXvfb()) GTEST_SKIP() << "xvfb-run / Xvfb not installed (Debian package xvfb)";
     const fs::path log = fs::temp_directory_path() / ("neumip_viewer_bad_" + std::to_string(::getpid()) + ".log");
     const std::string view = NEUMIP_VIEW_EXE;
-    EXPECT_EQ(run(underXvfb(view + " --material /nonexistent/none.neumip --frames 1"), log), 1);
+    EXPECT_EQ(run(underXvfb(view + " --material /nonexistent/none.neumip --frames 1"), log), 1) << readText(log);
     EXPECT_NE(readText(log).find("none.neumip"), std::string::npos) << readText(log);
     fs::remove(log);
 }
