@@ -23,6 +23,7 @@
 #   l3, ol3 ... linear layers of the decoder / of the offset network (--layers, --offset-layers;
 #            l alone sets both)
 #   d1, d2 ...  level sampling: P(level s) ~ 2^(-N s) (--level-decay N) instead of uniform
+#   df60 ... the learning rate decays over the last 0.60 of the run (--decay-fraction; default 0.3)
 #   os2 ...  N fixed-point steps of the neural offset (--offset-steps N; 1: the paper's)
 #   k256 ...  the query dataset with K buffers per level instead of 128 (datasets/NAME_q_k256 etc.,
 #            made by scripts/make-datasets.sh)
@@ -72,6 +73,7 @@ run_arm() {  # MATERIAL ARM
             ol[0-9]*) extra+=(--offset-layers "${option#ol}") ;;
             d[0-9]*) extra+=(--level-decay "${option#d}") ;;
             k[0-9]*) buffers="_$option" ;;
+            df[0-9]*) extra+=(--decay-fraction "0.${option#df}") ;;
             os[0-9]*) extra+=(--offset-steps "${option#os}") ;;
             feat) extra+=(--init-features "$(features_of "$material")") ;;
             *) echo "unknown recipe option $option" >&2; return 2 ;;
