@@ -18,6 +18,7 @@
 #   pyr      the authors' blur curriculum on every pyramid level (--pyramid-curriculum)
 #   lr10 ... the latents' learning rate 10x (or N x) the networks' (--latent-lr-scale N)
 #   c12, h16, o12 ...  other latent channels / network widths / offset network width (--offset-hidden)
+#   oc8 ...  offset texture channels (--offset-channels)
 #   feat     latents started from the source's mesostructure features (--init-features
 #            datasets/features/NAME.exr, made by neumip-reference features when missing)
 #   l3, ol3 ... linear layers of the decoder / of the offset network (--layers, --offset-layers;
@@ -68,6 +69,7 @@ run_arm() {  # MATERIAL ARM
             lr[0-9]*) extra+=(--latent-lr-scale "${option#lr}") ;;
             c[0-9]*) extra+=(--channels "${option#c}") ;;
             h[0-9]*) extra+=(--hidden "${option#h}") ;;
+            oc[0-9]*) extra+=(--offset-channels "${option#oc}") ;;
             o[0-9]*) extra+=(--offset-hidden "${option#o}") ;;
             l[0-9]*) extra+=(--layers "${option#l}") ;;
             ol[0-9]*) extra+=(--offset-layers "${option#ol}") ;;

@@ -103,6 +103,29 @@ TEST(GlVsCpu, DeclaredDecoderInputsAndFactoredCosineMatch) {
     EXPECT_GT(brightest, 0.05f) << "the comparison needs lit pixels";
 }
 
+TEST(GlVsCpu, EightChannelsFillBothTexturesAndMatch) {
+    // Eight latent channels (pyramid and offset texture): the second RGBA texture of each is full,
+    // so its fourth component is a real input, not padding.
+    TestMaterialOptions o;
+    o.channels = 8;
+    o.decoderLayout.directions = {DirectionInput::Wi, DirectionInput::Wo, DirectionInput::Half};
+    o.decoderLayout.cosineFactored = true;
+    const Material m = loadedTestMaterial(o, "eight");
+    ASSERT_EQ(m.pyramid.channels, 8);
+    ASSERT_EQ(m.offset->texture.channels, 8);
+    Renderer renderer(osmesaContext());
+    renderer.setMaterial(m);
+    const struct { glm::vec2 wi, wo; float level; } cases[] = {
+        {{0.3f, 0.2f}, {0.0f, 0.0f}, 0.0f}, {{-0.6f, 0.1f}, {0.6f, -0.5f}, 1.5f}, {{0.5f, 0.5f}, {0.1f, 0.1f}, 4.0f}};
+    float brightest = 0.0f;
+    for (const auto& c : cases) {
+        const FlatComparison r = compareFlatShot(renderer, m, c.wi, c.wo, c.level);
+        EXPECT_LT(r.worst, kFlatTolerance) << "level " << c.level << " wi " << c.wi.x << "," << c.wi.y;
+        brightest = std::max(brightest, r.brightest);
+    }
+    EXPECT_GT(brightest, 0.05f) << "the comparison needs lit pixels";
+}
+
 TEST(GlVsCpu, OffsetStepsMatch) {
     // A version-3 offset of three fixed-point steps, at views from the normal down to 10°
     // elevation, where the later steps move the lookup most.
