@@ -24,6 +24,7 @@
 #   l3, ol3 ... linear layers of the decoder / of the offset network (--layers, --offset-layers;
 #            l alone sets both)
 #   d1, d2 ...  level sampling: P(level s) ~ 2^(-N s) (--level-decay N) instead of uniform
+#   b8192 ... queries per step (--batch; default 16384)
 #   df60 ... the learning rate decays over the last 0.60 of the run (--decay-fraction; default 0.3)
 #   os2 ...  N fixed-point steps of the neural offset (--offset-steps N; 1: the paper's)
 #   k256 ...  the query dataset with K buffers per level instead of 128 (datasets/NAME_q_k256 etc.,
@@ -54,7 +55,7 @@ features_of() {  # MATERIAL: datasets/features/MATERIAL.exr, made from the datas
 }
 
 run_arm() {  # MATERIAL ARM
-    local material=$1 arm=$2 dataset="datasets/$1" loss=l1 extra=() buffers=""
+    local material=$1 arm=$2 dataset="datasets/$1" loss=l1 extra=() buffers="" batch=16384
     [ "$material" != specular ] || loss=mse+l1
     for option in ${arm//+/ }; do
         case $option in
@@ -75,6 +76,7 @@ run_arm() {  # MATERIAL ARM
             ol[0-9]*) extra+=(--offset-layers "${option#ol}") ;;
             d[0-9]*) extra+=(--level-decay "${option#d}") ;;
             k[0-9]*) buffers="_$option" ;;
+            b[0-9]*) batch=${option#b} ;;
             df[0-9]*) extra+=(--decay-fraction "0.${option#df}") ;;
             os[0-9]*) extra+=(--offset-steps "${option#os}") ;;
             feat) extra+=(--init-features "$(features_of "$material")") ;;
@@ -84,7 +86,7 @@ run_arm() {  # MATERIAL ARM
     dataset+=$buffers
     local out="out/ab/${material}_${arm//+/_}.neumip"
     local cmd=("$TRAIN" "$dataset" --out "$out" --name "${material}_${arm//+/_}" --seed 1 --threads 1
-               --iterations 1000000 --batch 16384 --lr 3e-3 --final-lr 3e-4 --max-minutes "$minutes" --loss "$loss"
+               --iterations 1000000 --batch "$batch" --lr 3e-3 --final-lr 3e-4 --max-minutes "$minutes" --loss "$loss"
                "${extra[@]}" --log "${out%.neumip}.csv" --checkpoint "out/ab/${material}_${arm//+/_}.ckpt")
     echo "+ ${cmd[*]}"
     "${cmd[@]}" > "${out%.neumip}.log" 2>&1
