@@ -1,6 +1,7 @@
 // GL rendering equals the plain C++ evaluation of M at sampled pixels (NEUMIP.md §7).
 #include <cmath>
 #include <filesystem>
+#include <initializer_list>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -66,19 +67,33 @@ FlatComparison compareFlatShot(Renderer& renderer, const Material& m, glm::vec2 
     return c;
 }
 
-TEST(GlVsCpu, FlatShotsMatchAtEveryLevelAndDirection) {
-    const Material m = loadedTestMaterial();
+struct FlatCase {
+    glm::vec2 wi, wo;
+    float level;
+    bool offset = true;
+};
+
+// Each case's flat shot of `m` equals the C++ evaluation within kFlatTolerance; returns the
+// brightest expected channel over the cases.
+float expectFlatShotsMatch(const Material& m, std::initializer_list<FlatCase> cases) {
     Renderer renderer(osmesaContext());
     renderer.setMaterial(m);
-    const struct { glm::vec2 wi, wo; float level; bool offset; } cases[] = {
+    float brightest = 0.0f;
+    for (const FlatCase& c : cases) {
+        const FlatComparison r = compareFlatShot(renderer, m, c.wi, c.wo, c.level, c.offset);
+        EXPECT_LT(r.worst, kFlatTolerance) << "level " << c.level << " wi " << c.wi.x << "," << c.wi.y << " wo "
+                                           << c.wo.x << "," << c.wo.y << " offset " << c.offset;
+        brightest = std::max(brightest, r.brightest);
+    }
+    return brightest;
+}
+
+TEST(GlVsCpu, FlatShotsMatchAtEveryLevelAndDirection) {
+    expectFlatShotsMatch(loadedTestMaterial(), {
         {{0.3f, 0.2f}, {0.0f, 0.0f}, 0.0f, true},   {{-0.6f, 0.1f}, {0.4f, -0.3f}, 0.0f, true},
         {{0.0f, 0.0f}, {0.7f, 0.2f}, 2.0f, true},   {{0.2f, -0.5f}, {-0.5f, 0.5f}, 1.5f, true},
         {{0.2f, -0.5f}, {-0.5f, 0.5f}, 1.5f, false}, {{0.5f, 0.5f}, {0.1f, 0.1f}, 5.0f, true},
-    };
-    for (const auto& c : cases) {
-        const FlatComparison r = compareFlatShot(renderer, m, c.wi, c.wo, c.level, c.offset);
-        EXPECT_LT(r.worst, kFlatTolerance) << "level " << c.level << " wi " << c.wi.x << "," << c.wi.y;
-    }
+    });
 }
 
 TEST(GlVsCpu, DeclaredDecoderInputsAndFactoredCosineMatch) {
@@ -87,19 +102,10 @@ TEST(GlVsCpu, DeclaredDecoderInputsAndFactoredCosineMatch) {
     TestMaterialOptions o;
     o.decoderLayout.directions = {DirectionInput::Half, DirectionInput::Wi, DirectionInput::Wo};
     o.decoderLayout.cosineFactored = true;
-    const Material m = loadedTestMaterial(o, "layout");
-    Renderer renderer(osmesaContext());
-    renderer.setMaterial(m);
-    const struct { glm::vec2 wi, wo; float level; } cases[] = {
+    const float brightest = expectFlatShotsMatch(loadedTestMaterial(o, "layout"), {
         {{0.3f, 0.2f}, {0.0f, 0.0f}, 0.0f}, {{-0.6f, 0.1f}, {0.4f, -0.3f}, 1.5f}, {{0.99f, 0.0f}, {-0.2f, 0.5f}, 0.0f},
         {{0.0f, -0.9999f}, {0.3f, 0.3f}, 3.0f},
-    };
-    float brightest = 0.0f;
-    for (const auto& c : cases) {
-        const FlatComparison r = compareFlatShot(renderer, m, c.wi, c.wo, c.level);
-        EXPECT_LT(r.worst, kFlatTolerance) << "level " << c.level << " wi " << c.wi.x << "," << c.wi.y;
-        brightest = std::max(brightest, r.brightest);
-    }
+    });
     EXPECT_GT(brightest, 0.05f) << "the comparison needs lit pixels";
 }
 
@@ -113,16 +119,8 @@ TEST(GlVsCpu, EightChannelsFillBothTexturesAndMatch) {
     const Material m = loadedTestMaterial(o, "eight");
     ASSERT_EQ(m.pyramid.channels, 8);
     ASSERT_EQ(m.offset->texture.channels, 8);
-    Renderer renderer(osmesaContext());
-    renderer.setMaterial(m);
-    const struct { glm::vec2 wi, wo; float level; } cases[] = {
-        {{0.3f, 0.2f}, {0.0f, 0.0f}, 0.0f}, {{-0.6f, 0.1f}, {0.6f, -0.5f}, 1.5f}, {{0.5f, 0.5f}, {0.1f, 0.1f}, 4.0f}};
-    float brightest = 0.0f;
-    for (const auto& c : cases) {
-        const FlatComparison r = compareFlatShot(renderer, m, c.wi, c.wo, c.level);
-        EXPECT_LT(r.worst, kFlatTolerance) << "level " << c.level << " wi " << c.wi.x << "," << c.wi.y;
-        brightest = std::max(brightest, r.brightest);
-    }
+    const float brightest = expectFlatShotsMatch(m, {
+        {{0.3f, 0.2f}, {0.0f, 0.0f}, 0.0f}, {{-0.6f, 0.1f}, {0.6f, -0.5f}, 1.5f}, {{0.5f, 0.5f}, {0.1f, 0.1f}, 4.0f}});
     EXPECT_GT(brightest, 0.05f) << "the comparison needs lit pixels";
 }
 
@@ -133,16 +131,10 @@ TEST(GlVsCpu, OffsetStepsMatch) {
     o.offsetSteps = 3;
     const Material m = loadedTestMaterial(o, "steps");
     ASSERT_EQ(m.offset->steps, 3);
-    Renderer renderer(osmesaContext());
-    renderer.setMaterial(m);
-    const struct { glm::vec2 wi, wo; float level; } cases[] = {
+    expectFlatShotsMatch(m, {
         {{0.3f, 0.2f}, {0.0f, 0.0f}, 0.0f}, {{-0.6f, 0.1f}, {0.6f, -0.5f}, 0.0f}, {{0.2f, 0.4f}, {-0.98f, 0.05f}, 1.5f},
         {{0.0f, -0.5f}, {0.3f, 0.9f}, 3.0f},
-    };
-    for (const auto& c : cases) {
-        const FlatComparison r = compareFlatShot(renderer, m, c.wi, c.wo, c.level);
-        EXPECT_LT(r.worst, kFlatTolerance) << "level " << c.level << " wo " << c.wo.x << "," << c.wo.y;
-    }
+    });
 }
 
 TEST(GlVsCpu, ShippedTrainedMaterialsMatchInTextureSpace) {

@@ -5,7 +5,6 @@
 #include <unistd.h>
 
 #include <atomic>
-
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
