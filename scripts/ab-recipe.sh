@@ -13,6 +13,8 @@
 #            of scripts/make-datasets.sh; docs/dataset-format.md)
 #   grazing  the query dataset with grazing buffers datasets/NAME_qg (--grazing-fraction)
 #   log      the log-space loss (--loss log) instead of the old one (l1; specular mse+l1)
+#   rel      the relative MSE with the prediction's scale (--loss relmse), the log loss's weighting
+#            without its bias on noisy targets
 #   cos      the cosine factored out of the decoder (--cosine-factored)
 #   half     the half vector as a third decoder input (--decoder-inputs wi wo half)
 #   pyr      the authors' blur curriculum on every pyramid level (--pyramid-curriculum)
@@ -64,6 +66,7 @@ run_arm() {  # MATERIAL ARM
             mirror) dataset="datasets/${material}_qm" ;;
             grazing) dataset="datasets/${material}_qg" ;;
             log) loss=log ;;
+            rel) loss=relmse ;;
             cos) extra+=(--cosine-factored) ;;
             half) extra+=(--decoder-inputs wi wo half) ;;
             pyr) extra+=(--pyramid-curriculum) ;;

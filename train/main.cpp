@@ -52,8 +52,9 @@ int main(int argc, char** argv) {
         ->capture_default_str()->check(CLI::PositiveNumber);
     app.add_option("--decay-fraction", o.decayFraction, "last fraction of the run with exponential lr decay")
         ->capture_default_str()->check(CLI::Range(0.0, 1.0));
-    app.add_option("--loss", loss, "l1, mse+l1 (MSE + 0.1 L1) or log (MSE of log1p values + 0.01 L1)")
-        ->capture_default_str()->check(CLI::IsMember({"l1", "mse+l1", "log"}));
+    app.add_option("--loss", loss, "l1, mse+l1 (MSE + 0.1 L1), log (MSE of log1p values + 0.01 L1) or relmse (MSE of (y - t) / (1 + y), "
+                   "the scale held fixed, + 0.01 L1)")
+        ->capture_default_str()->check(CLI::IsMember({"l1", "mse+l1", "log", "relmse"}));
     std::vector<std::string> decoderInputs{"wi", "wo"};
     app.add_option("--decoder-inputs", decoderInputs, "direction inputs of the decoder, in order (wi wo half)")
         ->capture_default_str()->check(CLI::IsMember({"wi", "wo", "half"}));
@@ -90,7 +91,7 @@ int main(int argc, char** argv) {
     CLI11_PARSE(app, argc, argv);
 
     o.model.offset = !noOffset;
-    o.loss = loss == "l1" ? Loss::L1 : loss == "log" ? Loss::Log : Loss::MseL1;
+    o.loss = loss == "l1" ? Loss::L1 : loss == "log" ? Loss::Log : loss == "relmse" ? Loss::RelMse : Loss::MseL1;
     o.model.decoderLayout.directions.clear();
     for (const std::string& name : decoderInputs) {
         neumip::DirectionInput d;

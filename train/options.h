@@ -11,8 +11,10 @@
 namespace neumip::train {
 
 // L1; MSE + 0.1 L1; or the log-space loss of the NeuMIP authors: MSE of log1p(max(y, -0.1))
-// against log1p(t), plus 0.01 L1 on the linear values (HDR highlights stop dominating).
-enum class Loss { L1, MseL1, Log };
+// against log1p(t), plus 0.01 L1 on the linear values (HDR highlights stop dominating); or
+// relmse, the same weighting without log space's bias on noisy targets: MSE of
+// (y - t) / (1 + sg(y)), plus 0.01 L1.
+enum class Loss { L1, MseL1, Log, RelMse };
 const char* lossName(Loss loss);
 
 struct ModelOptions {

@@ -18,6 +18,7 @@
 #include "train/batch.h"
 #include "train/checkpoint.h"
 #include "train/dataset.h"
+#include "train/loss.h"
 #include "train/model.h"
 #include "train/progress.h"
 #include "train/target_blur.h"
@@ -32,16 +33,6 @@ using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 double psnrOf(double mse) { return mse > 0 ? 10.0 * std::log10(1.0 / mse) : 99.0; }
-
-torch::Tensor lossOf(const torch::Tensor& prediction, const torch::Tensor& target, Loss loss) {
-    auto d = prediction - target;
-    if (loss == Loss::L1) return d.abs().mean();
-    if (loss == Loss::MseL1) return d.square().mean() + 0.1 * d.abs().mean();
-    // Log space: the clamp keeps log1p defined for the slightly negative values an unbounded
-    // head could give (ours is >= 0, so it never binds).
-    auto logError = torch::log1p(torch::clamp_min(prediction, -0.1)) - torch::log1p(target);
-    return logError.square().mean() + 0.01 * d.abs().mean();
-}
 
 // Squared errors per level, linear and in log space (log1p, the HDR-fair measure), summed over
 // batches.
@@ -224,6 +215,7 @@ const char* lossName(Loss loss) {
         case Loss::L1: return "l1";
         case Loss::MseL1: return "mse+0.1l1";
         case Loss::Log: return "log";
+        case Loss::RelMse: return "relmse";
     }
     return "?";
 }
@@ -363,9 +355,7 @@ TrainResult train(const TrainOptions& optionsIn) {
         else
             drawBatch(batch, targets.train, o.seed, step, levelSampler);
         model.zero_grad(true);  // undefined grads: no fill, and a frozen tensor gets no Adam step
-        // The log loss is the NeuMIP authors' comb1: on the head without its max(0, ·), which
-        // its clamp at -0.1 and its L1 term pull back up.
-        auto loss = lossOf(model.forward(batch.q, o.loss != Loss::Log), batch.target, o.loss);
+        auto loss = trainingLoss(model.forward(batch.q, !usesSignedHead(o.loss)), batch.target, o.loss);
         const double value = step == o.nonFiniteAtStep ? double(NAN) : loss.item<double>();
         if (!std::isfinite(value)) {
             result.stop = StopReason::NonFinite;

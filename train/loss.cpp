@@ -1,0 +1,27 @@
+#include "train/loss.h"
+
+namespace neumip::train {
+
+torch::Tensor trainingLoss(const torch::Tensor& prediction, const torch::Tensor& target, Loss loss) {
+    auto d = prediction - target;
+    if (loss == Loss::L1) return d.abs().mean();
+    if (loss == Loss::MseL1) return d.square().mean() + 0.1 * d.abs().mean();
+    // Log space: the clamp keeps log1p defined for the slightly negative values an unbounded
+    // head could give (ours is >= 0, so it never binds).
+    if (loss == Loss::Log) {
+        auto logError = torch::log1p(torch::clamp_min(prediction, -0.1)) - torch::log1p(target);
+        return logError.square().mean() + 0.01 * d.abs().mean();
+    }
+    // Relative MSE with the prediction's (detached) scale: log1p's weighting, (y - t)² / (1 + y)²
+    // near the optimum, but minimised by the mean of noisy targets, not exp(E[log1p t]) - 1,
+    // which lies below the mean of a Monte Carlo estimate (Jensen); a 12-spp highlight is such a
+    // target.
+    auto scale = 1.0 + torch::clamp_min(prediction.detach(), 0.0);
+    return (d / scale).square().mean() + 0.01 * d.abs().mean();
+}
+
+// The log loss is the NeuMIP authors' comb1, on the head without its max(0, ·), which its clamp
+// at -0.1 and its L1 term pull back up; relmse follows it.
+bool usesSignedHead(Loss loss) { return loss == Loss::Log || loss == Loss::RelMse; }
+
+}  // namespace neumip::train

@@ -1,0 +1,14 @@
+#pragma once
+// The training losses (train/options.h's Loss), on predictions and targets of the same shape.
+#include <torch/torch.h>
+
+#include "train/options.h"
+
+namespace neumip::train {
+
+torch::Tensor trainingLoss(const torch::Tensor& prediction, const torch::Tensor& target, Loss loss);
+
+// Whether the loss is applied to the decoder head without its max(0, ·).
+bool usesSignedHead(Loss loss);
+
+}  // namespace neumip::train
