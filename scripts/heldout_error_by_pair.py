@@ -3,8 +3,9 @@
 
 Renders every held-out pair of DATASET flat at level 0 with neumip-capture (the GL renderer,
 one pixel per texel, exactly what the trainer validates), compares it with the pair's image and
-prints the pairs that hold the most squared error, with their light and view elevations, and the
-share of the error held by the pairs with a direction below --low degrees.
+prints the pairs that hold the most squared error, with their light and view elevations and the
+least-squares scale from render to truth (above 1: too dim), and the share of the error held by
+the pairs with a direction below --low degrees.
 
     scripts/heldout_error_by_pair.py materials/wool.neumip datasets/wool_qg
 Environment: BUILD (default build) holds app/neumip-capture; CAPTURE_BACKEND (default auto).
@@ -34,14 +35,18 @@ def main():
         shots = [{"name": f"pair{k:03d}", "wi": p["wi"][:2], "wo": p["wo"][:2], "level": 0,
                   "output": os.path.join(tmp, f"pair{k:03d}.exr")} for k, p in enumerate(pairs)]
         capture_flat_shots(capture, a.material, {}, shots, tmp)
-        mse = np.array([np.mean((read_exr(s["output"]) - read_exr(os.path.join(a.dataset, p["image"]))) ** 2)
-                        for s, p in zip(shots, pairs)])
+        images = [(read_exr(s["output"]), read_exr(os.path.join(a.dataset, p["image"]))) for s, p in zip(shots, pairs)]
+    mse = np.array([np.mean((rendered - truth) ** 2) for rendered, truth in images])
+    # Least-squares scale from the rendered image to the truth: above 1, the material is too dim.
+    scale = np.array([np.sum(rendered * truth) / max(np.sum(rendered * rendered), 1e-30) for rendered, truth in images])
     elevation = lambda v: math.degrees(math.asin(min(1.0, v[2])))
     total = mse.sum()
     print(f"{a.material} on {len(pairs)} held-out pairs of {a.dataset}: level 0 PSNR {10 * math.log10(len(pairs) / total):.2f} dB")
-    print("pair  share  light elev  view elev")
+    everything = sum(np.sum(r * t) for r, t in images) / sum(np.sum(r * r) for r, _ in images)
+    print(f"least-squares scale of the renders to the truth over all pairs: {everything:.3f}")
+    print("pair  share  light elev  view elev  scale")
     for k in np.argsort(-mse)[: a.top]:
-        print(f"{k:4d} {100 * mse[k] / total:5.1f} % {elevation(pairs[k]['wi']):9.1f}° {elevation(pairs[k]['wo']):9.1f}°")
+        print(f"{k:4d} {100 * mse[k] / total:5.1f} % {elevation(pairs[k]['wi']):9.1f}° {elevation(pairs[k]['wo']):9.1f}° {scale[k]:6.3f}")
     low = [min(elevation(p["wi"]), elevation(p["wo"])) < a.low for p in pairs]
     print(f"pairs with a direction below {a.low:g}°: {sum(low)}, holding {100 * mse[low].sum() / total:.1f} % of the error")
 
