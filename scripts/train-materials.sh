@@ -39,8 +39,9 @@ COMMON+=" --iterations 1000000 --batch 16384 --lr 3e-3 --final-lr 3e-4"
 # The half vector as a third decoder input (docs/training.md, "Half vector, measured again").
 RECIPE=${RECIPE:---loss log --cosine-factored --pyramid-curriculum --level-decay 1 --decoder-inputs wi wo half}
 
-# 256 query buffers per level (docs/training.md, "Query buffers per level"); specular keeps 128.
-declare -A DATASET=([cliff]=cliff_q_k256 [specular]=specular_qm [wool]=wool_qg_k256 [wool_twisted]=wool_twisted_q_k256
+# 256 query buffers per level (docs/training.md, "Query buffers per level"; specular: "Mirror-sampled
+# queries at K = 256").
+declare -A DATASET=([cliff]=cliff_q_k256 [specular]=specular_qm_k256 [wool]=wool_qg_k256 [wool_twisted]=wool_twisted_q_k256
                     [wool_twisted_nooffset]=wool_twisted_q_k256 [cobbles]=cobbles_q_k256)
 # specular trains on its mirror-sampled query dataset (docs/training.md, "Mirror-sampled queries").
 declare -A EXTRA=([cliff]="$RECIPE" [specular]="$RECIPE" [wool]="$RECIPE"
