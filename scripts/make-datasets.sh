@@ -46,8 +46,8 @@ queries() {  # NAME SOURCE [OPTION...]
 names=("$@")
 # Default: the datasets scripts/train-materials.sh trains the shipped materials on, then the others
 # the A/Bs of docs/training.md used.
-[ ${#names[@]} -gt 0 ] || names=(cliff_q_k256 specular_qm wool_qg_k256 wool_twisted_q_k256 cobbles_q_k256
-                                 cliff_q cliff specular_q specular wool_q wool_qg wool wool_twisted_q wool_twisted cobbles_q)
+[ ${#names[@]} -gt 0 ] || names=(cliff_q_k256 specular_qm_k256 wool_qg_k256 wool_twisted_q_k256 cobbles_q_k256
+                                 specular_qm cliff_q cliff specular_q specular wool_q wool_qg wool wool_twisted_q wool_twisted cobbles_q)
 for name in "${names[@]}"; do
     if [ "$name" = wool_twisted_wide ]; then images "$name" wool_twisted --max-disk-radius 0.99; continue; fi
     base=$name buffers=128
