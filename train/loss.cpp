@@ -6,8 +6,8 @@ torch::Tensor trainingLoss(const torch::Tensor& prediction, const torch::Tensor&
     auto d = prediction - target;
     if (loss == Loss::L1) return d.abs().mean();
     if (loss == Loss::MseL1) return d.square().mean() + 0.1 * d.abs().mean();
-    // Log space: the clamp keeps log1p defined for the slightly negative values an unbounded
-    // head could give (ours is >= 0, so it never binds).
+    // Log space: the clamp keeps log1p defined where the head without its max(0, ·) goes below
+    // -0.1 (it reaches down to minus the shadow factor).
     if (loss == Loss::Log) {
         auto logError = torch::log1p(torch::clamp_min(prediction, -0.1)) - torch::log1p(target);
         return logError.square().mean() + 0.01 * d.abs().mean();
