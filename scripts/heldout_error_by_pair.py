@@ -37,13 +37,15 @@ def main():
         capture_flat_shots(capture, a.material, {}, shots, tmp)
         images = [(read_exr(s["output"]), read_exr(os.path.join(a.dataset, p["image"]))) for s, p in zip(shots, pairs)]
     mse = np.array([np.mean((rendered - truth) ** 2) for rendered, truth in images])
-    # Least-squares scale from the rendered image to the truth: above 1, the material is too dim.
-    scale = np.array([np.sum(rendered * truth) / max(np.sum(rendered * rendered), 1e-30) for rendered, truth in images])
+    # Least-squares scale from the rendered image to the truth, sum(r t) / sum(r r): above 1,
+    # the material is too dim.
+    cross = np.array([np.sum(rendered * truth) for rendered, truth in images])
+    power = np.array([np.sum(rendered * rendered) for rendered, _ in images])
+    scale = cross / np.maximum(power, 1e-30)
     elevation = lambda v: math.degrees(math.asin(min(1.0, v[2])))
     total = mse.sum()
     print(f"{a.material} on {len(pairs)} held-out pairs of {a.dataset}: level 0 PSNR {10 * math.log10(len(pairs) / total):.2f} dB")
-    everything = sum(np.sum(r * t) for r, t in images) / sum(np.sum(r * r) for r, _ in images)
-    print(f"least-squares scale of the renders to the truth over all pairs: {everything:.3f}")
+    print(f"least-squares scale of the renders to the truth over all pairs: {cross.sum() / power.sum():.3f}")
     print("pair  share  light elev  view elev  scale")
     for k in np.argsort(-mse)[: a.top]:
         print(f"{k:4d} {100 * mse[k] / total:5.1f} % {elevation(pairs[k]['wi']):9.1f}° {elevation(pairs[k]['wo']):9.1f}° {scale[k]:6.3f}")

@@ -2,6 +2,16 @@
 
 namespace neumip::train {
 
+const char* lossName(Loss loss) {
+    switch (loss) {
+        case Loss::L1: return "l1";
+        case Loss::MseL1: return "mse+0.1l1";
+        case Loss::Log: return "log";
+        case Loss::RelMse: return "relmse";
+    }
+    return "?";
+}
+
 torch::Tensor trainingLoss(const torch::Tensor& prediction, const torch::Tensor& target, Loss loss) {
     auto d = prediction - target;
     if (loss == Loss::L1) return d.abs().mean();

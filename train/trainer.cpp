@@ -210,16 +210,6 @@ const char* stopReasonName(StopReason reason) {
     return "?";
 }
 
-const char* lossName(Loss loss) {
-    switch (loss) {
-        case Loss::L1: return "l1";
-        case Loss::MseL1: return "mse+0.1l1";
-        case Loss::Log: return "log";
-        case Loss::RelMse: return "relmse";
-    }
-    return "?";
-}
-
 void requestStop() { stopRequested = true; }
 
 TrainResult train(const TrainOptions& optionsIn) {
