@@ -58,6 +58,9 @@ int main(int argc, char** argv) {
     std::vector<std::string> decoderInputs{"wi", "wo"};
     app.add_option("--decoder-inputs", decoderInputs, "direction inputs of the decoder, in order (wi wo half)")
         ->capture_default_str()->check(CLI::IsMember({"wi", "wo", "half"}));
+    app.add_option("--direction-scale", o.model.directionScale,
+                   "the decoder's direction inputs are multiplied by this while training (folded into the exported weights)")
+        ->capture_default_str()->check(CLI::Range(0.01, 100.0));
     app.add_option("--latent-lr-scale", o.latentLearningRateScale, "latent textures' learning rate / the networks'")
         ->capture_default_str()->check(CLI::PositiveNumber);
     app.add_option("--init-features", o.initFeatures,

@@ -60,6 +60,17 @@ void importMlp(torch::nn::Sequential& net, const Mlp& m, const char* what) {
     }
 }
 
+// Multiplies the first layer's weights on the decoder's direction inputs (its first 2 per
+// direction, NEUMIP.md §5) by `scale`: the trained network on s-scaled directions equals the
+// exported one on plain directions.
+void scaleDirectionColumns(Mlp& decoder, const DecoderLayout& layout, float scale) {
+    if (scale == 1.0f || decoder.layers.empty()) return;
+    DenseLayer& first = decoder.layers.front();
+    const int directionInputs = layout.directionValues();
+    for (int o = 0; o < first.outputs; ++o)
+        for (int i = 0; i < directionInputs; ++i) first.weight[size_t(o) * first.inputs + i] *= scale;
+}
+
 Texture exportTexture(const torch::Tensor& t, int size) {
     Texture out;
     out.size = size;
@@ -250,6 +261,8 @@ torch::Tensor NeuMipModel::forward(const QueryBatch& q, bool nonNegative) {
         if (d == DirectionInput::Wo) inputs.push_back(woxy);
         if (d == DirectionInput::Half) inputs.push_back(halfVectorXy(q.wi, q.wo));
     }
+    if (options_.directionScale != 1.0)
+        for (auto& input : inputs) input = input * options_.directionScale;
     inputs.push_back(v);
     auto rgb = yuvExpShadow(decoder_->forward(torch::cat(inputs, 1)), nonNegative);
     return options_.decoderLayout.cosineFactored ? rgb * q.wi.slice(1, 2, 3) : rgb;
@@ -273,6 +286,7 @@ Material NeuMipModel::toMaterial(const std::string& name, float baseRadius) {
         m.offset = std::move(off);
     }
     m.decoder = exportMlp(decoder_);
+    scaleDirectionColumns(m.decoder, options_.decoderLayout, float(options_.directionScale));
     m.decoderLayout = options_.decoderLayout;
     m.head = Head::YuvExpShadow;
     return m;
@@ -302,7 +316,9 @@ void NeuMipModel::loadFrom(const Material& material) {
     }
     if (material.decoderLayout != options_.decoderLayout)
         throw std::runtime_error("material and model disagree on the decoder's inputs or cosine factor");
-    importMlp(decoder_, material.decoder, "decoder");
+    Mlp decoder = material.decoder;
+    scaleDirectionColumns(decoder, options_.decoderLayout, float(1.0 / options_.directionScale));
+    importMlp(decoder_, decoder, "decoder");
     if (material.head != Head::YuvExpShadow) throw std::runtime_error("only the yuv_exp_shadow head is trained");
 }
 

@@ -35,6 +35,12 @@ struct ModelOptions {
     int offsetDepth() const { return offsetLayers > 0 ? offsetLayers : layers; }
     float minCos = 0.6f;     // the 0.6 of H (NEUMIP.md §4)
     int offsetSteps = 1;     // fixed-point steps of the offset (material.json offset.steps)
+    // The decoder sees its direction inputs (x, y of each, in [-1, 1]) multiplied by this while
+    // training; the export folds it into the first layer's weights, so files and shaders do not
+    // change. Adam moves every weight by about the learning rate per step, so a scale s lets the
+    // first layer reach s times steeper functions of the directions (a narrow highlight lobe, a
+    // shadow edge at a grazing light) as fast as the latents' features.
+    double directionScale = 1.0;
     DecoderLayout decoderLayout;  // the decoder's direction inputs and whether cos θi is factored out
 };
 

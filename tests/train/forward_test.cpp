@@ -34,14 +34,24 @@ ModelOptions optionsOf(const Material& m) {
     return o;
 }
 
+// Weight matrices [outputs, inputs] of a network's linear layers, in order.
+std::vector<torch::Tensor> linearWeights(torch::nn::Sequential& net) {
+    std::vector<torch::Tensor> out;
+    for (auto& module : net->children())
+        if (auto linear = std::dynamic_pointer_cast<torch::nn::LinearImpl>(module)) out.push_back(linear->weight.detach());
+    return out;
+}
+
 glm::vec3 hemisphere(std::mt19937& rng) {
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);
     const float z = 0.02f + 0.98f * unit(rng), phi = 6.2831853f * unit(rng), r = std::sqrt(1 - z * z);
     return {r * std::cos(phi), r * std::sin(phi), z};
 }
 
-void compareAtRandomQueries(const Material& material) {
-    NeuMipModel model(optionsOf(material));
+void compareAtRandomQueries(const Material& material, double directionScale = 1.0) {
+    ModelOptions options = optionsOf(material);
+    options.directionScale = directionScale;
+    NeuMipModel model(options);
     model.loadFrom(material);
     std::mt19937 rng(11);
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);
@@ -138,6 +148,35 @@ TEST(TrainerForward, EqualsPlainEvaluationWithThreeOffsetSteps) {
     }
     EXPECT_GT(moved, 32);
     compareAtRandomQueries(m);
+}
+
+TEST(TrainerForward, DirectionScaleIsFoldedIntoTheExportedDecoder) {
+    // --direction-scale trains on scaled directions; loadFrom divides the first layer's direction
+    // weights by the scale and toMaterial multiplies them back, so the forward pass and the file
+    // mean the same M.
+    TestMaterialOptions o;
+    o.resolution = 32;
+    o.levels = 4;
+    o.seed = 13;
+    o.decoderLayout.directions = {DirectionInput::Wi, DirectionInput::Wo, DirectionInput::Half};
+    o.decoderLayout.cosineFactored = true;
+    const Material m = makeTestMaterial(o);
+    compareAtRandomQueries(m, 4.0);
+
+    ModelOptions options = optionsOf(m);
+    options.directionScale = 4.0;
+    NeuMipModel model(options);
+    model.loadFrom(m);
+    auto first = linearWeights(model.decoder()).front();
+    const DenseLayer& stored = m.decoder.layers.front();
+    // Inside the model the direction columns are a quarter of the file's, the latents' unchanged.
+    EXPECT_NEAR(first[0][0].item<float>(), stored.weight[0] / 4.0f, 1e-7f);
+    EXPECT_FLOAT_EQ(first[0][6].item<float>(), stored.weight[6]);
+    const Material exported = model.toMaterial(m.name, m.baseRadius);
+    ASSERT_EQ(exported.decoder.layers.front().weight.size(), stored.weight.size());
+    for (size_t k = 0; k < stored.weight.size(); ++k)
+        EXPECT_NEAR(exported.decoder.layers.front().weight[k], stored.weight[k], 1e-6f * std::abs(stored.weight[k]) + 1e-9f)
+            << "weight " << k;
 }
 
 }  // namespace
