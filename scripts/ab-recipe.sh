@@ -28,6 +28,7 @@
 #   d1, d2 ...  level sampling: P(level s) ~ 2^(-N s) (--level-decay N) instead of uniform
 #   b8192 ... queries per step (--batch; default 16384)
 #   df60 ... the learning rate decays over the last 0.60 of the run (--decay-fraction; default 0.3)
+#   mc20 ... min_cos of the offset's H 0.20 (--min-cos 0.N; default 0.6)
 #   ds4 ...  the decoder's direction inputs scaled by N while training (--direction-scale N)
 #   os2 ...  N fixed-point steps of the neural offset (--offset-steps N; 1: the paper's)
 #   k256 ...  the query dataset with K buffers per level instead of 128 (datasets/NAME_q_k256 etc.,
@@ -83,6 +84,7 @@ run_arm() {  # MATERIAL ARM
             b[0-9]*) batch=${option#b} ;;
             df[0-9]*) extra+=(--decay-fraction "0.${option#df}") ;;
             os[0-9]*) extra+=(--offset-steps "${option#os}") ;;
+            mc[0-9]*) extra+=(--min-cos "0.${option#mc}") ;;
             ds[0-9]*) extra+=(--direction-scale "${option#ds}") ;;
             feat) extra+=(--init-features "$(features_of "$material")") ;;
             *) echo "unknown recipe option $option" >&2; return 2 ;;

@@ -58,6 +58,9 @@ int main(int argc, char** argv) {
     std::vector<std::string> decoderInputs{"wi", "wo"};
     app.add_option("--decoder-inputs", decoderInputs, "direction inputs of the decoder, in order (wi wo half)")
         ->capture_default_str()->check(CLI::IsMember({"wi", "wo", "half"}));
+    app.add_option("--min-cos", o.model.minCos,
+                   "min_cos of the offset's H: the uv shift is r (wo.x, wo.y) / max(wo.z, min_cos) (0.6: the paper's)")
+        ->capture_default_str()->check(CLI::Range(0.05, 1.0));
     app.add_option("--direction-scale", o.model.directionScale,
                    "the decoder's direction inputs are multiplied by this while training (folded into the exported weights)")
         ->capture_default_str()->check(CLI::Range(0.01, 100.0));

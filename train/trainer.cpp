@@ -155,12 +155,12 @@ std::string runConfig(const TrainOptions& o, const Dataset& d) {
     return fmt::format(
         "dataset={} R={} L={} c={} offset={} c_off={} L_off={} hidden={} offset_hidden={} layers={} offset_layers={} iterations={} batch={} lr={} "
         "final_lr={} decay={} loss={} seed={} blur={}..{} curriculum={} init={} decoder_inputs={} cosine_factored={} "
-        "latent_lr_scale={} pyramid_curriculum={} level_decay={} init_features={} init_feature_scale={} offset_steps={} direction_scale={}",
+        "latent_lr_scale={} pyramid_curriculum={} level_decay={} init_features={} init_feature_scale={} offset_steps={} direction_scale={} min_cos={}",
         d.folder.string(), m.resolution, m.levels, m.channels, m.offset, m.offsetChannels, m.offsetLevels, m.hidden,
         m.offsetWidth(), m.layers, m.offsetDepth(), o.iterations, o.batch, o.learningRate, o.finalLearningRate, o.decayFraction, lossName(o.loss), o.seed,
         o.blurStart, o.blurEnd, o.curriculumFraction, o.initStddev, decoderInputsName(m.decoderLayout),
         m.decoderLayout.cosineFactored, o.latentLearningRateScale, o.pyramidCurriculum, o.levelDecay, o.initFeatures.string(),
-        o.initFeatureScale, m.offsetSteps, m.directionScale);
+        o.initFeatureScale, m.offsetSteps, m.directionScale, m.minCos);
 }
 
 // Schedules, as functions of the run's progress f in [0, 1]: the step fraction, or with

@@ -150,6 +150,22 @@ TEST(TrainerForward, EqualsPlainEvaluationWithThreeOffsetSteps) {
     compareAtRandomQueries(m);
 }
 
+TEST(TrainerForward, EqualsPlainEvaluationWithASmallerMinCos) {
+    // --min-cos 0.2: H divides by max(wo.z, 0.2), so views below ~53 degrees of elevation shift
+    // further than with the paper's 0.6; the trainer must read min_cos as the file does.
+    TestMaterialOptions o;
+    o.resolution = 32;
+    o.levels = 4;
+    o.seed = 17;
+    Material m = makeTestMaterial(o);
+    Material paper = m;
+    m.offset->minCos = 0.2f;
+    const glm::vec3 grazing = glm::normalize(glm::vec3(0.9f, 0.3f, 0.25f));
+    EXPECT_GT(glm::distance(offsetUv(*m.offset, {0.3f, 0.6f}, 0.0f, grazing),
+                            offsetUv(*paper.offset, {0.3f, 0.6f}, 0.0f, grazing)), 1e-4f);
+    compareAtRandomQueries(m);
+}
+
 TEST(TrainerForward, DirectionScaleIsFoldedIntoTheExportedDecoder) {
     // --direction-scale trains on scaled directions; loadFrom divides the first layer's direction
     // weights by the scale and toMaterial multiplies them back, so the forward pass and the file
