@@ -29,7 +29,9 @@ TRAIN="$BUILD/train/neumip-train"
 # (NAME_qg, "Grazing buffers"). Decoder width 32 (docs/training.md, "Network width"): +0.5 to
 # +0.9 dB at level 0 over width 20 on wool_twisted and cliff with this recipe, more than the
 # 0.3 dB a narrower default may lose, for 2.3x the decoder's multiply-adds. specular keeps 25:
-# at 32 it made the same level 0 (12.23 against 12.21 dB) and a lower mean (13.45 against 13.86).
+# at 32 it made the same level 0 (12.23 against 12.21 dB) and a lower mean (13.45 against 13.86),
+# and with the current recipe 15.96 against 16.12 dB, mean 14.80 against 15.84 (docs/training.md,
+# "Direction scale").
 HIDDEN=${HIDDEN:-32}
 # The offset network is 16 wide (docs/training.md, "Offset network width"): within 0.3 dB of 20
 # at levels 0-3 on wool_twisted and cliff, for 67 % of its multiply-adds.
