@@ -34,7 +34,7 @@
 #   k256 ...  the query dataset with K buffers per level instead of 128 (datasets/NAME_q_k256 etc.,
 #            made by scripts/make-datasets.sh)
 # Results: out/ab/MATERIAL_ARM.neumip (material, training log .csv beside it).
-# Environment: BUILD (default build-train).
+# Environment: BUILD (default build-train); PARALLEL=1 trains every material's arms at once.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${BUILD:-build-train}
@@ -99,13 +99,21 @@ run_arm() {  # MATERIAL ARM
     "${cmd[@]}" > "${out%.neumip}.log" 2>&1
 }
 
+# PARALLEL=1: every material's arms at once (all runs share the machine equally); otherwise one
+# material after another, its arms side by side.
+status=0
+pids=()
 for material in "${materials[@]}"; do
-    pids=()
     for arm in "${arms[@]}"; do run_arm "$material" "$arm" & pids+=($!); done
-    for pid in "${pids[@]}"; do wait "$pid"; done
+    if [ -z "${PARALLEL:-}" ]; then
+        for pid in "${pids[@]}"; do wait "$pid" || status=1; done
+        pids=()
+    fi
 done
+for pid in "${pids[@]}"; do wait "$pid" || status=1; done
 folders=()
 for material in "${materials[@]}"; do
     for arm in "${arms[@]}"; do folders+=("out/ab/${material}_${arm//+/_}.neumip"); done
 done
 /usr/bin/python3 scripts/plot_training.py --table "${folders[@]}"
+exit $status
