@@ -34,12 +34,13 @@ ModelOptions optionsOf(const Material& m) {
     return o;
 }
 
-// Weight matrices [outputs, inputs] of a network's linear layers, in order.
-std::vector<torch::Tensor> linearWeights(torch::nn::Sequential& net) {
-    std::vector<torch::Tensor> out;
-    for (auto& module : net->children())
-        if (auto linear = std::dynamic_pointer_cast<torch::nn::LinearImpl>(module)) out.push_back(linear->weight.detach());
-    return out;
+// The small test material most cases use: 32² texels, 4 levels, its own seed.
+TestMaterialOptions smallMaterialOptions(uint32_t seed) {
+    TestMaterialOptions o;
+    o.resolution = 32;
+    o.levels = 4;
+    o.seed = seed;
+    return o;
 }
 
 glm::vec3 hemisphere(std::mt19937& rng) {
@@ -98,19 +99,13 @@ TEST(TrainerForward, EqualsPlainEvaluationWithOffset) {
 }
 
 TEST(TrainerForward, EqualsPlainEvaluationWithoutOffset) {
-    TestMaterialOptions o;
-    o.resolution = 32;
-    o.levels = 4;
+    TestMaterialOptions o = smallMaterialOptions(5);
     o.offset = false;
-    o.seed = 5;
     compareAtRandomQueries(makeTestMaterial(o));
 }
 
 TEST(TrainerForward, EqualsPlainEvaluationWithHalfVectorAndFactoredCosine) {
-    TestMaterialOptions o;
-    o.resolution = 32;
-    o.levels = 4;
-    o.seed = 7;
+    TestMaterialOptions o = smallMaterialOptions(7);
     o.decoderLayout.directions = {DirectionInput::Wi, DirectionInput::Wo, DirectionInput::Half};
     o.decoderLayout.cosineFactored = true;
     compareAtRandomQueries(makeTestMaterial(o));
@@ -118,10 +113,7 @@ TEST(TrainerForward, EqualsPlainEvaluationWithHalfVectorAndFactoredCosine) {
 
 TEST(TrainerForward, EqualsPlainEvaluationWithNetworksOfDifferentDepths) {
     // --layers and --offset-layers apart: a 3-layer decoder beside a 4-layer offset network.
-    TestMaterialOptions o;
-    o.resolution = 32;
-    o.levels = 4;
-    o.seed = 9;
+    TestMaterialOptions o = smallMaterialOptions(9);
     o.hiddenLayers = 2;
     o.offsetHiddenLayers = 3;
     const Material m = makeTestMaterial(o);
@@ -131,10 +123,7 @@ TEST(TrainerForward, EqualsPlainEvaluationWithNetworksOfDifferentDepths) {
 }
 
 TEST(TrainerForward, EqualsPlainEvaluationWithThreeOffsetSteps) {
-    TestMaterialOptions o;
-    o.resolution = 32;
-    o.levels = 4;
-    o.seed = 5;
+    TestMaterialOptions o = smallMaterialOptions(5);
     o.offsetSteps = 3;
     const Material m = makeTestMaterial(o);
     // The steps matter: some lookups move when the depth is read again where the first step landed.
@@ -153,10 +142,7 @@ TEST(TrainerForward, EqualsPlainEvaluationWithThreeOffsetSteps) {
 TEST(TrainerForward, EqualsPlainEvaluationWithASmallerMinCos) {
     // --min-cos 0.2: H divides by max(wo.z, 0.2), so views below ~53 degrees of elevation shift
     // further than with the paper's 0.6; the trainer must read min_cos as the file does.
-    TestMaterialOptions o;
-    o.resolution = 32;
-    o.levels = 4;
-    o.seed = 17;
+    TestMaterialOptions o = smallMaterialOptions(17);
     Material m = makeTestMaterial(o);
     Material paper = m;
     m.offset->minCos = 0.2f;
@@ -170,10 +156,7 @@ TEST(TrainerForward, DirectionScaleIsFoldedIntoTheExportedDecoder) {
     // --direction-scale trains on scaled directions; loadFrom divides the first layer's direction
     // weights by the scale and toMaterial multiplies them back, so the forward pass and the file
     // mean the same M.
-    TestMaterialOptions o;
-    o.resolution = 32;
-    o.levels = 4;
-    o.seed = 13;
+    TestMaterialOptions o = smallMaterialOptions(13);
     o.decoderLayout.directions = {DirectionInput::Wi, DirectionInput::Wo, DirectionInput::Half};
     o.decoderLayout.cosineFactored = true;
     const Material m = makeTestMaterial(o);
@@ -183,7 +166,8 @@ TEST(TrainerForward, DirectionScaleIsFoldedIntoTheExportedDecoder) {
     options.directionScale = 4.0;
     NeuMipModel model(options);
     model.loadFrom(m);
-    auto first = linearWeights(model.decoder()).front();
+    // The decoder's first parameter is its first layer's weight [outputs, inputs].
+    auto first = model.decoder()->parameters().front().detach();
     const DenseLayer& stored = m.decoder.layers.front();
     // Inside the model the direction columns are a quarter of the file's, the latents' unchanged.
     EXPECT_NEAR(first[0][0].item<float>(), stored.weight[0] / 4.0f, 1e-7f);
