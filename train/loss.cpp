@@ -12,14 +12,16 @@ const char* lossName(Loss loss) {
     return "?";
 }
 
-torch::Tensor trainingLoss(const torch::Tensor& prediction, const torch::Tensor& target, Loss loss) {
+torch::Tensor trainingLoss(const torch::Tensor& prediction, const torch::Tensor& target, Loss loss, double logKnee) {
     auto d = prediction - target;
     if (loss == Loss::L1) return d.abs().mean();
     if (loss == Loss::MseL1) return d.square().mean() + 0.1 * d.abs().mean();
     // Log space: the clamp keeps log1p defined where the head without its max(0, ·) goes below
-    // -0.1 (it reaches down to minus the shadow factor).
+    // -0.1 (it reaches down to minus the shadow factor). K log1p(v / K) has slope 1 at 0 for any
+    // knee K, so dim values weigh the same whatever K is, and only the highlights' weight moves.
     if (loss == Loss::Log) {
-        auto logError = torch::log1p(torch::clamp_min(prediction, -0.1)) - torch::log1p(target);
+        const double k = logKnee;
+        auto logError = k * (torch::log1p(torch::clamp_min(prediction, -0.1) / k) - torch::log1p(target / k));
         return logError.square().mean() + 0.01 * d.abs().mean();
     }
     // Relative MSE with the prediction's (detached) scale: log1p's weighting, (y - t)² / (1 + y)²

@@ -6,7 +6,8 @@
 
 namespace neumip::train {
 
-torch::Tensor trainingLoss(const torch::Tensor& prediction, const torch::Tensor& target, Loss loss);
+torch::Tensor trainingLoss(const torch::Tensor& prediction, const torch::Tensor& target, Loss loss,
+                           double logKnee = 1.0);
 
 // Whether the loss is applied to the decoder head without its max(0, ·).
 bool usesSignedHead(Loss loss);

@@ -55,6 +55,9 @@ int main(int argc, char** argv) {
     app.add_option("--loss", loss, "l1, mse+l1 (MSE + 0.1 L1), log (MSE of log1p values + 0.01 L1) or relmse (MSE of (y - t) / (1 + y), "
                    "the scale held fixed, + 0.01 L1)")
         ->capture_default_str()->check(CLI::IsMember({"l1", "mse+l1", "log", "relmse"}));
+    app.add_option("--log-knee", o.logKnee,
+                   "K of the log loss: MSE of K log1p(y / K) against K log1p(t / K) (1: the authors'; larger: highlights weigh more)")
+        ->capture_default_str()->check(CLI::Range(0.01, 1000.0));
     std::vector<std::string> decoderInputs{"wi", "wo"};
     app.add_option("--decoder-inputs", decoderInputs, "direction inputs of the decoder, in order (wi wo half)")
         ->capture_default_str()->check(CLI::IsMember({"wi", "wo", "half"}));

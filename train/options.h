@@ -14,6 +14,9 @@ namespace neumip::train {
 // against log1p(t), plus 0.01 L1 on the linear values (HDR highlights stop dominating); or
 // relmse, the same weighting without log space's bias on noisy targets: MSE of
 // (y - t) / (1 + sg(y)), plus 0.01 L1.
+// The log loss takes a knee K: the MSE of K log1p(max(y, -0.1) / K) against K log1p(t / K). Values
+// well below K are compared almost linearly, values above it logarithmically; K = 1 is the
+// authors' loss, and a larger K weighs a bright highlight's error closer to how linear PSNR does.
 enum class Loss { L1, MseL1, Log, RelMse };
 const char* lossName(Loss loss);
 
@@ -58,6 +61,7 @@ struct TrainOptions {
     double finalLearningRate = 3e-4;  // exponential decay over the last `decayFraction` of the run
     double decayFraction = 0.3;
     Loss loss = Loss::L1;
+    double logKnee = 1.0;             // K of the log loss (above)
     uint64_t seed = 1;
     int threads = 1;
     // Curriculum (NEUMIP paper): the offset texture is seen through a periodic Gaussian blur whose

@@ -155,12 +155,14 @@ std::string runConfig(const TrainOptions& o, const Dataset& d) {
     return fmt::format(
         "dataset={} R={} L={} c={} offset={} c_off={} L_off={} hidden={} offset_hidden={} layers={} offset_layers={} iterations={} batch={} lr={} "
         "final_lr={} decay={} loss={} seed={} blur={}..{} curriculum={} init={} decoder_inputs={} cosine_factored={} "
-        "latent_lr_scale={} pyramid_curriculum={} level_decay={} init_features={} init_feature_scale={} offset_steps={} direction_scale={} min_cos={}",
+        "latent_lr_scale={} pyramid_curriculum={} level_decay={} init_features={} init_feature_scale={} offset_steps={} direction_scale={} min_cos={}{}",
         d.folder.string(), m.resolution, m.levels, m.channels, m.offset, m.offsetChannels, m.offsetLevels, m.hidden,
         m.offsetWidth(), m.layers, m.offsetDepth(), o.iterations, o.batch, o.learningRate, o.finalLearningRate, o.decayFraction, lossName(o.loss), o.seed,
         o.blurStart, o.blurEnd, o.curriculumFraction, o.initStddev, decoderInputsName(m.decoderLayout),
         m.decoderLayout.cosineFactored, o.latentLearningRateScale, o.pyramidCurriculum, o.levelDecay, o.initFeatures.string(),
-        o.initFeatureScale, m.offsetSteps, m.directionScale, m.minCos);
+        o.initFeatureScale, m.offsetSteps, m.directionScale, m.minCos,
+        // Named only when set, so checkpoints written before the knee existed still resume.
+        o.logKnee != 1.0 ? fmt::format(" log_knee={}", o.logKnee) : std::string());
 }
 
 // Schedules, as functions of the run's progress f in [0, 1]: the step fraction, or with
@@ -345,7 +347,7 @@ TrainResult train(const TrainOptions& optionsIn) {
         else
             drawBatch(batch, targets.train, o.seed, step, levelSampler);
         model.zero_grad(true);  // undefined grads: no fill, and a frozen tensor gets no Adam step
-        auto loss = trainingLoss(model.forward(batch.q, !usesSignedHead(o.loss)), batch.target, o.loss);
+        auto loss = trainingLoss(model.forward(batch.q, !usesSignedHead(o.loss)), batch.target, o.loss, o.logKnee);
         const double value = step == o.nonFiniteAtStep ? double(NAN) : loss.item<double>();
         if (!std::isfinite(value)) {
             result.stop = StopReason::NonFinite;
@@ -435,6 +437,7 @@ TrainResult train(const TrainOptions& optionsIn) {
     t["final_learning_rate"] = o.finalLearningRate;
     t["learning_rate_decay_fraction"] = o.decayFraction;
     t["loss"] = lossName(o.loss);
+    if (o.loss == Loss::Log && o.logKnee != 1.0) t["log_knee"] = o.logKnee;
     t["seed"] = o.seed;
     t["threads"] = o.threads;
     t["init_stddev"] = o.initStddev;
