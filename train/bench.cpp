@@ -10,6 +10,7 @@
 
 #include "render/timing.h"
 #include "train/batch.h"
+#include "train/model.h"
 #include "train/threads.h"
 
 namespace neumip::train {
@@ -37,6 +38,7 @@ void runBenchmark(const TrainOptions& options, int steps, bool keepMemory) {
     const LevelSampler levels(t.levels, options.levelDecay);  // the trainer's draw
     auto phase = [&](const char* name, bool curriculum) {
         model.offsetBlurSigma = curriculum ? 4.0 : 0.0;
+        model.pyramidBlurSigma = curriculum && options.pyramidCurriculum ? 4.0 : 0.0;
         if (!curriculum) model.setOffsetFrozen(true);
         // Per step: total, and its parts (draw the batch, forward + loss, backward, Adam).
         std::vector<double> ms, draw, fwd, bwd, opt;
@@ -74,6 +76,22 @@ void runBenchmark(const TrainOptions& options, int steps, bool keepMemory) {
                 m.channels, m.offset ? "on" : "off", m.offsetChannels, m.offsetDepth(), m.offsetWidth(), m.layers, m.hidden);
     if (m.offset) phase("curriculum (offset blur on)", true);
     phase(m.offset ? "after curriculum" : "no offset", false);
+
+    // The curriculum's periodic blur of one level-0 texture, forward and backward: the banded
+    // product against the dense circulant, alternating, at the σ the curriculum passes through.
+    for (double sigma : {8.0, 4.0, 2.0, 1.0}) {
+        auto texture = torch::randn({int64_t(m.resolution) * m.resolution, m.channels}).requires_grad_(true);
+        std::vector<double> banded, dense;
+        for (int k = 0; k < steps + 2; ++k)
+            for (bool b : {true, false}) {
+                const auto start = std::chrono::steady_clock::now();
+                periodicBlur(texture, m.resolution, sigma, b).sum().backward();
+                const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+                if (k >= 2) (b ? banded : dense).push_back(ms);
+            }
+        std::printf("blur %dx%dx%d, sigma %-4g fwd+bwd: banded %.2f ms, dense %.2f ms (medians)\n", m.resolution,
+                    m.resolution, m.channels, sigma, median(banded), median(dense));
+    }
 
     // Drawing a batch from a query dataset of the shipped size (128 buffers per level): random
     // reads over ~0.5 GB, which the image-kind draw above does not show (the values do not matter).

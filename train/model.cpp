@@ -106,14 +106,67 @@ torch::Tensor halfVectorXy(const torch::Tensor& wi, const torch::Tensor& wo) {
 
 }  // namespace
 
-torch::Tensor periodicBlur(const torch::Tensor& texture, int size, double sigma) {
+namespace {
+
+// K x for the circulant Gaussian K on n rows of x [n, m]. The kernel is truncated at 4σ, so K has
+// only 2h + 1 non-zero diagonals (h = ceil(4σ)): each block of B output rows reads B + 2h rows of
+// x padded periodically by h, and every block multiplies the same B x (B + 2h) band. The same
+// taps as the dense product, a fraction (B + 2h) / n of its multiply-adds (the curriculum blurs
+// the 256² textures with σ from 8 down to 1 texels: 0.38 to 0.16).
+struct BandedBlur {
+    static constexpr int B = 32;
+    int n, h;
+    torch::Tensor band;  // [B, B + 2h]
+
+    static bool applies(int n, double sigma) { return n % B == 0 && B + 2 * int(std::ceil(4.0 * sigma)) < n; }
+    BandedBlur(int n, double sigma) : n(n), h(int(std::ceil(4.0 * sigma))), band(torch::zeros({B, B + 2 * h})) {
+        const std::vector<double> w = periodicGaussianKernel(sigma, n);
+        auto a = band.accessor<float, 2>();
+        // Output row i of a block reads padded rows i .. i + 2h, i.e. offsets -h .. h.
+        for (int i = 0; i < B; ++i)
+            for (int d = -h; d <= h; ++d) a[i][i + h + d] = float(w[(d + n) % n]);
+    }
+    torch::Tensor operator()(const torch::Tensor& x) const {
+        torch::NoGradGuard guard;
+        const auto padded = torch::cat({x.slice(0, n - h, n), x, x.slice(0, 0, h)});
+        auto out = torch::empty_like(x, torch::MemoryFormat::Contiguous);
+        for (int r = 0; r < n; r += B) {
+            auto rows = out.slice(0, r, r + B);  // contiguous: whole rows of a row-major tensor
+            torch::mm_out(rows, band, padded.slice(0, r, r + B + 2 * h));
+        }
+        return out;
+    }
+};
+
+// The Gaussian is symmetric, so K is: the gradient of K x is K times the incoming gradient.
+// One hand-written backward instead of autograd's through every block's slice.
+struct BandedBlurFunction : torch::autograd::Function<BandedBlurFunction> {
+    static torch::Tensor forward(torch::autograd::AutogradContext* ctx, const torch::Tensor& x, int64_t n, double sigma) {
+        ctx->saved_data["n"] = n;
+        ctx->saved_data["sigma"] = sigma;
+        return BandedBlur(int(n), sigma)(x.contiguous());
+    }
+    static torch::autograd::variable_list backward(torch::autograd::AutogradContext* ctx,
+                                                   torch::autograd::variable_list grad) {
+        const BandedBlur blur(int(ctx->saved_data["n"].toInt()), ctx->saved_data["sigma"].toDouble());
+        return {blur(grad[0].contiguous()), torch::Tensor(), torch::Tensor()};
+    }
+};
+
+torch::Tensor blurRows(const torch::Tensor& x, int n, double sigma, bool banded) {
+    if (!banded || !BandedBlur::applies(n, sigma)) return torch::matmul(circulantGaussian(n, sigma), x);
+    return BandedBlurFunction::apply(x, int64_t(n), sigma);
+}
+
+}  // namespace
+
+torch::Tensor periodicBlur(const torch::Tensor& texture, int size, double sigma, bool banded) {
     if (sigma <= 0.0) return texture;
     const int64_t c = texture.size(1);
-    const auto k = circulantGaussian(size, sigma);
     // Rows (v) first: [N_j, N_i * c]; then columns (u) with the axes swapped.
-    auto t = torch::matmul(k, texture.view({size, size * c}));
+    auto t = blurRows(texture.view({size, size * c}), size, sigma, banded);
     t = t.view({size, size, c}).transpose(0, 1).reshape({size, size * c});
-    t = torch::matmul(k, t);
+    t = blurRows(t, size, sigma, banded);
     return t.view({size, size, c}).transpose(0, 1).reshape({size * size, c});
 }
 

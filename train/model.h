@@ -73,7 +73,8 @@ private:
 };
 
 // Periodic Gaussian blur of a texel-major [N * N, c] texture (σ in texels), differentiable.
-torch::Tensor periodicBlur(const torch::Tensor& texture, int size, double sigma);
+// banded = false multiplies by the dense circulant instead (the same taps; the bench's comparison).
+torch::Tensor periodicBlur(const torch::Tensor& texture, int size, double sigma, bool banded = true);
 
 // The yuv_exp_shadow head of NEUMIP.md §5 with the boundedExp guard of docs/conventions.md.
 torch::Tensor yuvExpShadow(const torch::Tensor& y, bool nonNegative = true);

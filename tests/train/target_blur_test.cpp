@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <torch/torch.h>
+
 #include "imaging/periodic_blur.h"
+#include "train/model.h"
 #include "train/target_blur.h"
 
 namespace neumip::train {
@@ -25,6 +28,51 @@ TEST(TargetBlur, EqualsPeriodicGaussianBlur) {
     }
     const Image same = circulantPeriodicBlur(image, 0.0);
     EXPECT_EQ(same.pixels, image.pixels);
+}
+
+double largestDifference(const Image& a, const Image& b) {
+    double worst = 0;
+    for (size_t k = 0; k < a.pixels.size(); ++k) worst = std::max(worst, double(std::abs(a.pixels[k] - b.pixels[k])));
+    return worst;
+}
+
+Image randomImage(int size, int channels, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> unit(0.0f, 2.0f);
+    Image image(size, size, channels);
+    for (float& v : image.pixels) v = unit(rng);
+    return image;
+}
+
+// At 256² the blur of a narrow kernel runs as blocks of a band matrix (train/model.cpp's
+// blurRows) instead of the dense circulant: the same taps, so the same numbers.
+TEST(TargetBlur, BandedBlurEqualsPeriodicGaussianBlur) {
+    const Image image = randomImage(256, 2, 5);
+    // σ 0.866 .. 16: bands of 2h + 1 = 9 .. 129 taps; 40: wider than the period allows, dense.
+    for (double sigma : {0.866, 1.0, 2.5, 4.0, 8.0, 16.0, 40.0}) {
+        // Float sums over up to 129 taps of weights summing to 1 on values <= 2: each pass rounds
+        // by a few ulps of 2 (2.4e-7) at most 129 times, 1e-5 bounds the two passes with margin.
+        EXPECT_LT(largestDifference(periodicGaussianBlur(image, sigma), circulantPeriodicBlur(image, sigma)), 1e-5)
+            << "sigma " << sigma;
+    }
+}
+
+// The blur is differentiated through (the latents' curriculum): with a symmetric kernel its
+// adjoint is itself, so the gradient of <blur(x), g> with respect to x is blur(g).
+TEST(TargetBlur, BandedBlurGradientIsTheBlurOfTheIncomingGradient) {
+    const int n = 256, c = 3;
+    const Image g = randomImage(n, c, 6);
+    for (double sigma : {1.0, 8.0}) {
+        auto x = torch::rand({n * n, c}).requires_grad_(true);
+        auto gt = torch::from_blob(const_cast<float*>(g.pixels.data()), {n * n, c});
+        (periodicBlur(x, n, sigma) * gt).sum().backward();
+        const Image expected = periodicGaussianBlur(g, sigma);
+        auto grad = x.grad().contiguous();
+        double worst = 0;
+        for (int64_t k = 0; k < grad.numel(); ++k)
+            worst = std::max(worst, double(std::abs(grad.data_ptr<float>()[k] - expected.pixels[size_t(k)])));
+        EXPECT_LT(worst, 1e-5) << "sigma " << sigma;  // the tolerance of the test above
+    }
 }
 
 }  // namespace
