@@ -101,6 +101,10 @@ int main(int argc, char** argv) {
 
     o.model.offset = !noOffset;
     o.loss = loss == "l1" ? Loss::L1 : loss == "log" ? Loss::Log : loss == "relmse" ? Loss::RelMse : Loss::MseL1;
+    if (o.logKnee != 1.0 && o.loss != Loss::Log) {
+        std::fprintf(stderr, "neumip-train: --log-knee shapes the log loss only (give --loss log)\n");
+        return 2;
+    }
     o.model.decoderLayout.directions.clear();
     for (const std::string& name : decoderInputs) {
         neumip::DirectionInput d;
