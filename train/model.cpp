@@ -104,10 +104,6 @@ torch::Tensor halfVectorXy(const torch::Tensor& wi, const torch::Tensor& wo) {
     return (h / torch::clamp_min(h.norm(2, 1, true), 1e-8)).slice(1, 0, 2);
 }
 
-}  // namespace
-
-namespace {
-
 // K x for the circulant Gaussian K on n rows of x [n, m]. The kernel is truncated at 4σ, so K has
 // only 2h + 1 non-zero diagonals (h = ceil(4σ)): each block of B output rows reads B + 2h rows of
 // x padded periodically by h, and every block multiplies the same B x (B + 2h) band. The same
