@@ -28,6 +28,7 @@
 #   d1, d2 ...  level sampling: P(level s) ~ 2^(-N s) (--level-decay N) instead of uniform
 #   b8192 ... queries per step (--batch; default 16384)
 #   df60 ... the learning rate decays over the last 0.60 of the run (--decay-fraction; default 0.3)
+#   peak6 ... the held learning rate 6e-3 (N e-3; --lr; default 3e-3), decaying to the same 3e-4
 #   mc20 ... min_cos of the offset's H 0.20 (--min-cos 0.N; default 0.6)
 #   ds4 ...  the decoder's direction inputs scaled by N while training (--direction-scale N)
 #   knee4 ... the log loss's knee K = N: MSE of K log1p(y / K) (--log-knee N; default 1, the authors')
@@ -60,7 +61,7 @@ features_of() {  # MATERIAL: datasets/features/MATERIAL.exr, made from the datas
 }
 
 run_arm() {  # MATERIAL ARM
-    local material=$1 arm=$2 dataset="datasets/$1" loss=l1 extra=() buffers="" batch=16384
+    local material=$1 arm=$2 dataset="datasets/$1" loss=l1 extra=() buffers="" batch=16384 lr=3e-3
     [ "$material" != specular ] || loss=mse+l1
     for option in ${arm//+/ }; do
         case $option in
@@ -83,6 +84,7 @@ run_arm() {  # MATERIAL ARM
             d[0-9]*) extra+=(--level-decay "${option#d}") ;;
             k[0-9]*) buffers="_$option" ;;
             b[0-9]*) batch=${option#b} ;;
+            peak[0-9]*) lr="${option#peak}e-3" ;;
             df[0-9]*) extra+=(--decay-fraction "0.${option#df}") ;;
             os[0-9]*) extra+=(--offset-steps "${option#os}") ;;
             mc[0-9]*) extra+=(--min-cos "0.${option#mc}") ;;
@@ -95,7 +97,7 @@ run_arm() {  # MATERIAL ARM
     dataset+=$buffers
     local out="out/ab/${material}_${arm//+/_}.neumip"
     local cmd=("$TRAIN" "$dataset" --out "$out" --name "${material}_${arm//+/_}" --seed 1 --threads 1
-               --iterations 1000000 --batch "$batch" --lr 3e-3 --final-lr 3e-4 --max-minutes "$minutes" --loss "$loss"
+               --iterations 1000000 --batch "$batch" --lr "$lr" --final-lr 3e-4 --max-minutes "$minutes" --loss "$loss"
                "${extra[@]}" --log "${out%.neumip}.csv" --checkpoint "out/ab/${material}_${arm//+/_}.ckpt")
     echo "+ ${cmd[*]}"
     "${cmd[@]}" > "${out%.neumip}.log" 2>&1
