@@ -5,9 +5,14 @@ Renders every held-out pair of DATASET flat at level 0 with neumip-capture (the 
 one pixel per texel, exactly what the trainer validates), compares it with the pair's image and
 prints the pairs that hold the most squared error, with their light and view elevations and the
 least-squares scale from render to truth (above 1: too dim), and the share of the error held by
-the pairs with a direction below --low degrees.
+the pairs with a direction below --low degrees, and how much of it the worst 0.1 / 1 / 5 % of
+the pixels hold. With --pictures FILE.png it also draws the
+listed pairs, a row each: truth | render | squared error, at an exposure per row that puts the
+row's 99th percentile of the truth at white, so whether the error is a bias, an edge or texel
+noise is seen at a glance.
 
     scripts/heldout_error_by_pair.py materials/wool.neumip datasets/wool_qg
+    scripts/heldout_error_by_pair.py materials/specular.neumip datasets/specular_qm_k256 --top 3 --pictures out/specular_pairs.png
 Environment: BUILD (default build) holds app/neumip-capture; CAPTURE_BACKEND (default auto).
 """
 import argparse
@@ -18,7 +23,30 @@ import tempfile
 
 import numpy as np
 
-from make_card import capture_binary, capture_flat_shots, read_exr
+from make_card import capture_binary, capture_flat_shots, read_exr, to_srgb
+
+
+def draw_pairs(path, rows):
+    """rows: (title, rendered, truth) per pair; one figure row each."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(len(rows), 3, figsize=(9, 3.1 * len(rows)), squeeze=False)
+    for (title, rendered, truth), ax in zip(rows, axes):
+        scale = 1.0 / max(float(np.percentile(truth, 99)), 1e-6)
+        error = np.mean((rendered - truth) ** 2, axis=2)
+        ax[0].imshow(to_srgb(truth, scale), origin="lower")
+        ax[1].imshow(to_srgb(rendered, scale), origin="lower")
+        im = ax[2].imshow(error, origin="lower", cmap="magma")
+        fig.colorbar(im, ax=ax[2], fraction=0.046)
+        ax[0].set_title(f"{title}: truth (x{scale:.3g})", fontsize=8)
+        ax[1].set_title("render (same exposure)", fontsize=8)
+        ax[2].set_title("squared error, mean over RGB", fontsize=8)
+        for a in ax:
+            a.set_axis_off()
+    fig.tight_layout()
+    fig.savefig(path, dpi=72)
+    plt.close(fig)
 
 
 def main():
@@ -27,6 +55,7 @@ def main():
     parser.add_argument("dataset")
     parser.add_argument("--top", type=int, default=8, help="pairs listed")
     parser.add_argument("--low", type=float, default=20.0, help="elevation (degrees) counted as low")
+    parser.add_argument("--pictures", help="PNG of the listed pairs: truth | render | squared error")
     a = parser.parse_args()
     capture = capture_binary("build")
     index = json.load(open(os.path.join(a.dataset, "dataset.json")))
@@ -47,10 +76,20 @@ def main():
     print(f"{a.material} on {len(pairs)} held-out pairs of {a.dataset}: level 0 PSNR {10 * math.log10(len(pairs) / total):.2f} dB")
     print(f"least-squares scale of the renders to the truth over all pairs: {cross.sum() / power.sum():.3f}")
     print("pair  share  light elev  view elev  scale")
-    for k in np.argsort(-mse)[: a.top]:
+    top = np.argsort(-mse)[: a.top]
+    for k in top:
         print(f"{k:4d} {100 * mse[k] / total:5.1f} % {elevation(pairs[k]['wi']):9.1f}° {elevation(pairs[k]['wo']):9.1f}° {scale[k]:6.3f}")
     low = [min(elevation(p["wi"]), elevation(p["wo"])) < a.low for p in pairs]
     print(f"pairs with a direction below {a.low:g}°: {sum(low)}, holding {100 * mse[low].sum() / total:.1f} % of the error")
+    # How concentrated the error is: a few glinting texels (specular) or spread (cliff).
+    per_pixel = np.sort(np.concatenate([np.mean((r - t) ** 2, axis=2).ravel() for r, t in images]))[::-1]
+    share = np.cumsum(per_pixel) / max(per_pixel.sum(), 1e-30)
+    print("share of the squared error in the pixels with the most: " +
+          ", ".join(f"top {100 * f:g} % {100 * share[max(int(f * len(per_pixel)), 1) - 1]:.1f} %" for f in (0.001, 0.01, 0.05)))
+    if a.pictures:
+        rows = [(f"pair {k}, {100 * mse[k] / total:.1f} % of the error", *images[k]) for k in top]
+        draw_pairs(a.pictures, rows)
+        print(f"wrote {a.pictures}")
 
 
 if __name__ == "__main__":
