@@ -82,10 +82,19 @@ def main():
     low = [min(elevation(p["wi"]), elevation(p["wo"])) < a.low for p in pairs]
     print(f"pairs with a direction below {a.low:g}°: {sum(low)}, holding {100 * mse[low].sum() / total:.1f} % of the error")
     # How concentrated the error is: a few glinting texels (specular) or spread (cliff).
-    per_pixel = np.sort(np.concatenate([np.mean((r - t) ** 2, axis=2).ravel() for r, t in images]))[::-1]
+    errors = np.concatenate([np.mean((r - t) ** 2, axis=2).ravel() for r, t in images])
+    per_pixel = np.sort(errors)[::-1]
     share = np.cumsum(per_pixel) / max(per_pixel.sum(), 1e-30)
     print("share of the squared error in the pixels with the most: " +
           ", ".join(f"top {100 * f:g} % {100 * share[max(int(f * len(per_pixel)), 1) - 1]:.1f} %" for f in (0.001, 0.01, 0.05)))
+    # Their sign: a render too dim or too bright there, or both ways (misshapen peaks).
+    rendered = np.concatenate([r.mean(axis=2).ravel() for r, _ in images])
+    truth = np.concatenate([t.mean(axis=2).ravel() for _, t in images])
+    worst = np.argsort(-errors)[: max(len(errors) // 100, 1)]
+    above = rendered[worst] > truth[worst]
+    rank = np.searchsorted(np.sort(truth), truth[worst]) / len(truth)
+    print(f"worst 1 % of the pixels: render above the truth in {100 * above.mean():.1f} %, below in "
+          f"{100 * (1 - above.mean()):.1f} %; their truth's median percentile {100 * np.median(rank):.1f}")
     if a.pictures:
         rows = [(f"pair {k}, {100 * mse[k] / total:.1f} % of the error", *images[k]) for k in top]
         draw_pairs(a.pictures, rows)
