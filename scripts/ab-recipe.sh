@@ -28,6 +28,7 @@
 #   d1, d2 ...  level sampling: P(level s) ~ 2^(-N s) (--level-decay N) instead of uniform
 #   b8192 ... queries per step (--batch; default 16384)
 #   df60 ... the learning rate decays over the last 0.60 of the run (--decay-fraction; default 0.3)
+#   nooff    no neural offset module (--no-offset: the twin's model)
 #   peak6 ... the held learning rate 6e-3 (N e-3; --lr; default 3e-3), decaying to the same 3e-4
 #   mc20 ... min_cos of the offset's H 0.20 (--min-cos 0.N; default 0.6)
 #   ds4 ...  the decoder's direction inputs scaled by N while training (--direction-scale N)
@@ -85,6 +86,7 @@ run_arm() {  # MATERIAL ARM
             k[0-9]*) buffers="_$option" ;;
             b[0-9]*) batch=${option#b} ;;
             peak[0-9]*) lr="${option#peak}e-3" ;;
+            nooff) extra+=(--no-offset) ;;
             df[0-9]*) extra+=(--decay-fraction "0.${option#df}") ;;
             os[0-9]*) extra+=(--offset-steps "${option#os}") ;;
             mc[0-9]*) extra+=(--min-cos "0.${option#mc}") ;;
