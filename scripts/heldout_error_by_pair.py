@@ -6,10 +6,9 @@ one pixel per texel, exactly what the trainer validates), compares it with the p
 prints the pairs that hold the most squared error, with their light and view elevations and the
 least-squares scale from render to truth (above 1: too dim), and the share of the error held by
 the pairs with a direction below --low degrees, and how much of it the worst 0.1 / 1 / 5 % of
-the pixels hold. With --pictures FILE.png it also draws the
-listed pairs, a row each: truth | render | squared error, at an exposure per row that puts the
-row's 99th percentile of the truth at white, so whether the error is a bias, an edge or texel
-noise is seen at a glance.
+the pixels hold. With --pictures FILE.png it also draws the listed pairs, a row each: truth |
+render | squared error, at an exposure per row that puts the row's 99th percentile of the truth
+at white, so whether the error is a bias, an edge or texel noise is seen at a glance.
 
     scripts/heldout_error_by_pair.py materials/wool.neumip datasets/wool_qg
     scripts/heldout_error_by_pair.py materials/specular.neumip datasets/specular_qm_k256 --top 3 --pictures out/specular_pairs.png
@@ -27,14 +26,13 @@ from make_card import capture_binary, capture_flat_shots, read_exr, to_srgb
 
 
 def draw_pairs(path, rows):
-    """rows: (title, rendered, truth) per pair; one figure row each."""
+    """rows: (title, rendered, truth, squared error per pixel) per pair; one figure row each."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(len(rows), 3, figsize=(9, 3.1 * len(rows)), squeeze=False)
-    for (title, rendered, truth), ax in zip(rows, axes):
+    for (title, rendered, truth, error), ax in zip(rows, axes):
         scale = 1.0 / max(float(np.percentile(truth, 99)), 1e-6)
-        error = np.mean((rendered - truth) ** 2, axis=2)
         ax[0].imshow(to_srgb(truth, scale), origin="lower")
         ax[1].imshow(to_srgb(rendered, scale), origin="lower")
         im = ax[2].imshow(error, origin="lower", cmap="magma")
@@ -65,7 +63,9 @@ def main():
                   "output": os.path.join(tmp, f"pair{k:03d}.exr")} for k, p in enumerate(pairs)]
         capture_flat_shots(capture, a.material, {}, shots, tmp)
         images = [(read_exr(s["output"]), read_exr(os.path.join(a.dataset, p["image"]))) for s, p in zip(shots, pairs)]
-    mse = np.array([np.mean((rendered - truth) ** 2) for rendered, truth in images])
+    # Squared error per pixel (mean over RGB), per pair.
+    error_maps = [np.mean((rendered - truth) ** 2, axis=2) for rendered, truth in images]
+    mse = np.array([m.mean() for m in error_maps])
     # Least-squares scale from the rendered image to the truth, sum(r t) / sum(r r): above 1,
     # the material is too dim.
     cross = np.array([np.sum(rendered * truth) for rendered, truth in images])
@@ -82,21 +82,21 @@ def main():
     low = [min(elevation(p["wi"]), elevation(p["wo"])) < a.low for p in pairs]
     print(f"pairs with a direction below {a.low:g}°: {sum(low)}, holding {100 * mse[low].sum() / total:.1f} % of the error")
     # How concentrated the error is: a few glinting texels (specular) or spread (cliff).
-    errors = np.concatenate([np.mean((r - t) ** 2, axis=2).ravel() for r, t in images])
-    per_pixel = np.sort(errors)[::-1]
-    share = np.cumsum(per_pixel) / max(per_pixel.sum(), 1e-30)
+    errors = np.concatenate([m.ravel() for m in error_maps])
+    order = np.argsort(-errors)
+    share = np.cumsum(errors[order]) / max(errors.sum(), 1e-30)
     print("share of the squared error in the pixels with the most: " +
-          ", ".join(f"top {100 * f:g} % {100 * share[max(int(f * len(per_pixel)), 1) - 1]:.1f} %" for f in (0.001, 0.01, 0.05)))
+          ", ".join(f"top {100 * f:g} % {100 * share[max(int(f * len(errors)), 1) - 1]:.1f} %" for f in (0.001, 0.01, 0.05)))
     # Their sign: a render too dim or too bright there, or both ways (misshapen peaks).
     rendered = np.concatenate([r.mean(axis=2).ravel() for r, _ in images])
     truth = np.concatenate([t.mean(axis=2).ravel() for _, t in images])
-    worst = np.argsort(-errors)[: max(len(errors) // 100, 1)]
+    worst = order[: max(len(errors) // 100, 1)]
     above = rendered[worst] > truth[worst]
     rank = np.searchsorted(np.sort(truth), truth[worst]) / len(truth)
     print(f"worst 1 % of the pixels: render above the truth in {100 * above.mean():.1f} %, below in "
           f"{100 * (1 - above.mean()):.1f} %; their truth's median percentile {100 * np.median(rank):.1f}")
     if a.pictures:
-        rows = [(f"pair {k}, {100 * mse[k] / total:.1f} % of the error", *images[k]) for k in top]
+        rows = [(f"pair {k}, {100 * mse[k] / total:.1f} % of the error", *images[k], error_maps[k]) for k in top]
         draw_pairs(a.pictures, rows)
         print(f"wrote {a.pictures}")
 
