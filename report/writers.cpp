@@ -212,6 +212,14 @@ public:
                     inside.push_back(in);
                     if (!in) outsideNames += (outsideNames.empty() ? "" : ", ") + v.name;
                 }
+                if (r == radius && outsideNames.empty()) {
+                    // A table whose outside half is all "–" says nothing: one sentence instead.
+                    md << "## Inside and outside the training directions\n\n"
+                       << fmt::format("Every view's ωi and ωo lie inside the shipped datasets' direction disk (|xy| ≤ {:g}, i.e. at least "
+                                      "{:.0f}° above the horizon; from {}).{}\n\n",
+                                      r, std::asin(std::sqrt(1.0 - r * r)) * 180.0 / M_PI, radiusFrom, otherRanges);
+                    continue;
+                }
                 if (r == radius) {
                     md << "## Inside and outside the training directions\n\n"
                        << fmt::format("Mean linear PSNR (dB) over the views whose ωi and ωo both lie inside the shipped datasets' direction "
