@@ -46,7 +46,9 @@ RECIPE=${RECIPE:---loss log --cosine-factored --pyramid-curriculum --level-decay
 declare -A DATASET=([cliff]=cliff_q_k256 [specular]=specular_qm_k256 [wool]=wool_qg_k256 [wool_twisted]=wool_twisted_q_k256
                     [wool_twisted_nooffset]=wool_twisted_q_k256 [cobbles]=cobbles_q_k256)
 # specular trains on its mirror-sampled query dataset (docs/training.md, "Mirror-sampled queries").
-declare -A EXTRA=([cliff]="$RECIPE" [specular]="$RECIPE" [wool]="$RECIPE"
+# cliff reads its offset twice (--offset-steps 2: docs/training.md, "Offset steps"): +0.53 dB at
+# level 0 and every level up in a 20-minute A/B.
+declare -A EXTRA=([cliff]="$RECIPE --offset-steps 2" [specular]="$RECIPE" [wool]="$RECIPE"
                   [wool_twisted]="$RECIPE" [wool_twisted_nooffset]="$RECIPE --no-offset" [cobbles]="$RECIPE")
 declare -A WIDTH=([specular]=25)
 declare -A OFFSET_WIDTH=([specular]=25)
