@@ -212,25 +212,24 @@ public:
                     inside.push_back(in);
                     if (!in) outsideNames += (outsideNames.empty() ? "" : ", ") + v.name;
                 }
-                if (r == radius && outsideNames.empty()) {
-                    // A table whose outside half is all "–" says nothing: one sentence instead.
-                    md << "## Inside and outside the training directions\n\n"
-                       << fmt::format("Every view's ωi and ωo lie inside the shipped datasets' direction disk (|xy| ≤ {:g}, i.e. at least "
-                                      "{:.0f}° above the horizon; from {}).{}\n\n",
-                                      r, std::asin(std::sqrt(1.0 - r * r)) * 180.0 / M_PI, radiusFrom, otherRanges);
-                    continue;
-                }
+                const double elevationDeg = std::asin(std::sqrt(1.0 - r * r)) * 180.0 / M_PI;
                 if (r == radius) {
-                    md << "## Inside and outside the training directions\n\n"
-                       << fmt::format("Mean linear PSNR (dB) over the views whose ωi and ωo both lie inside the shipped datasets' direction "
+                    md << "## Inside and outside the training directions\n\n";
+                    if (outsideNames.empty()) {
+                        // A table whose outside half is all "–" says nothing: one sentence instead.
+                        md << fmt::format("Every view's ωi and ωo lie inside the shipped datasets' direction disk (|xy| ≤ {:g}, i.e. at "
+                                          "least {:.0f}° above the horizon; from {}).{}\n\n",
+                                          r, elevationDeg, radiusFrom, otherRanges);
+                        continue;
+                    }
+                    md << fmt::format("Mean linear PSNR (dB) over the views whose ωi and ωo both lie inside the shipped datasets' direction "
                                       "disk (|xy| ≤ {:g}, i.e. at least {:.0f}° above the horizon; from {}) and over the others ({}), where a "
                                       "decoder trained on that disk extrapolates.{}\n\n",
-                                      r, std::asin(std::sqrt(1.0 - r * r)) * 180.0 / M_PI, radiusFrom,
-                                      outsideNames.empty() ? "none" : outsideNames, otherRanges);
+                                      r, elevationDeg, radiusFrom, outsideNames, otherRanges);
                 } else {
                     md << fmt::format("The same split at the previous shipped datasets' disk (|xy| ≤ {:g}, {:.0f}° above the horizon): "
                                       "the views outside it ({}) are the grazing lights and views that the wider disk now covers.\n\n",
-                                      r, std::asin(std::sqrt(1.0 - r * r)) * 180.0 / M_PI, outsideNames);
+                                      r, elevationDeg, outsideNames);
                 }
                 md << "| material | variant | inside: linear | inside: sRGB | outside: linear | outside: sRGB |\n|---|---|---:|---:|---:|---:|\n";
                 for (const Variant& v : variants) {

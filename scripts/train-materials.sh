@@ -42,10 +42,10 @@ COMMON+=" --iterations 1000000 --batch 16384 --lr 3e-3 --final-lr 3e-4"
 RECIPE=${RECIPE:---loss log --cosine-factored --pyramid-curriculum --level-decay 1 --decoder-inputs wi wo half}
 
 # 256 query buffers per level (docs/training.md, "Query buffers per level"; specular: "Mirror-sampled
-# queries at K = 256").
+# queries at K = 256"). specular trains on its mirror-sampled query dataset (docs/training.md,
+# "Mirror-sampled queries").
 declare -A DATASET=([cliff]=cliff_q_k256 [specular]=specular_qm_k256 [wool]=wool_qg_k256 [wool_twisted]=wool_twisted_q_k256
                     [wool_twisted_nooffset]=wool_twisted_q_k256 [cobbles]=cobbles_q_k256)
-# specular trains on its mirror-sampled query dataset (docs/training.md, "Mirror-sampled queries").
 # cliff reads its offset twice (--offset-steps 2: docs/training.md, "Offset steps"): +0.53 dB at
 # level 0 and every level up in a 20-minute A/B.
 declare -A EXTRA=([cliff]="$RECIPE --offset-steps 2" [specular]="$RECIPE" [wool]="$RECIPE"
