@@ -33,6 +33,7 @@
 #   mc20 ... min_cos of the offset's H 0.20 (--min-cos 0.N; default 0.6)
 #   ds4 ...  the decoder's direction inputs scaled by N while training (--direction-scale N)
 #   knee4 ... the log loss's knee K = N: MSE of K log1p(y / K) (--log-knee N; default 1, the authors')
+#   ema999 ... export the moving average of the parameters, decay 0.999 per step (--average-decay 0.N)
 #   os2 ...  N fixed-point steps of the neural offset (--offset-steps N; 1: the paper's)
 #   k256 ...  the query dataset with K buffers per level instead of 128 (datasets/NAME_q_k256 etc.,
 #            made by scripts/make-datasets.sh)
@@ -92,6 +93,7 @@ run_arm() {  # MATERIAL ARM
             mc[0-9]*) extra+=(--min-cos "0.${option#mc}") ;;
             ds[0-9]*) extra+=(--direction-scale "${option#ds}") ;;
             knee[0-9]*) extra+=(--log-knee "${option#knee}") ;;
+            ema[0-9]*) extra+=(--average-decay "0.${option#ema}") ;;
             feat) extra+=(--init-features "$(features_of "$material")") ;;
             *) echo "unknown recipe option $option" >&2; return 2 ;;
         esac

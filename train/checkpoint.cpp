@@ -16,6 +16,9 @@ void saveCheckpoint(const std::filesystem::path& file, NeuMipModel& model, torch
     archive.write("offset_frozen", torch::tensor(int64_t(state.offsetFrozen), torch::kInt64));
     archive.write("offset_frozen_at_step", torch::tensor(state.offsetFrozenAtStep, torch::kInt64));
     archive.write("config", c10::IValue(state.config));
+    archive.write("average_count", torch::tensor(int64_t(state.average.size()), torch::kInt64));
+    for (size_t k = 0; k < state.average.size(); ++k) archive.write("average." + std::to_string(k), state.average[k]);
+    archive.write("average_from_step", torch::tensor(state.averageFromStep, torch::kInt64));
     if (!file.parent_path().empty()) std::filesystem::create_directories(file.parent_path());
     const auto temporary = std::filesystem::path(file.string() + ".tmp");
     archive.save_to(temporary.string());
@@ -46,6 +49,12 @@ CheckpointState loadCheckpoint(const std::filesystem::path& file, NeuMipModel& m
     state.seconds = read("seconds").item<double>();
     state.offsetFrozen = read("offset_frozen").item<int64_t>() != 0;
     state.offsetFrozenAtStep = read("offset_frozen_at_step").item<int64_t>();
+    // Checkpoints written before the parameter average existed have no count: none started.
+    torch::Tensor averageCount;
+    if (archive.try_read("average_count", averageCount))
+        for (int64_t k = 0; k < averageCount.item<int64_t>(); ++k) state.average.push_back(read("average." + std::to_string(k)));
+    torch::Tensor averageFrom;
+    if (archive.try_read("average_from_step", averageFrom)) state.averageFromStep = averageFrom.item<int64_t>();
     torch::NoGradGuard guard;
     for (auto& p : model.named_parameters(true)) p.value().copy_(read("param." + p.key()));
     torch::serialize::InputArchive adam;

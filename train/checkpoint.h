@@ -3,6 +3,7 @@
 // --resume continues exactly (the batch of step k is drawn from a stream seeded by (seed, k)).
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <torch/torch.h>
 
@@ -16,6 +17,8 @@ struct CheckpointState {
     bool offsetFrozen = false;
     int64_t offsetFrozenAtStep = -1;
     std::string config;      // the run's shape and schedule; --resume refuses a different one
+    std::vector<torch::Tensor> average;  // ParameterAverage::tensors(); empty when not started
+    int64_t averageFromStep = -1;
 };
 
 // Writes to a temporary file and renames it, so a checkpoint on disk is always complete.

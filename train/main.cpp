@@ -73,6 +73,9 @@ int main(int argc, char** argv) {
                    "start the latents from this MIP-mapped EXR of mesostructure features (neumip-reference features)");
     app.add_option("--init-feature-scale", o.initFeatureScale, "standard deviation of each started feature channel")
         ->capture_default_str()->check(CLI::PositiveNumber);
+    app.add_option("--average-decay", o.averageDecay,
+                   "export an exponential moving average of the parameters (decay per step, e.g. 0.999) from the end of the curriculum on; 0: the last step's")
+        ->capture_default_str()->check(CLI::Range(0.0, 0.99999));
     app.add_flag("--pyramid-curriculum", o.pyramidCurriculum,
                  "blur the pyramid levels too during the curriculum (sigma / 2^level)");
     app.add_flag("--cosine-factored", o.model.decoderLayout.cosineFactored,

@@ -76,6 +76,9 @@ struct TrainOptions {
     bool pyramidCurriculum = false;
     // Level sampling: P(level s) proportional to 2^(-levelDecay s); 0: uniform over the levels.
     double levelDecay = 0.0;
+    // Exponential moving average of the parameters from the end of the curriculum on, exported
+    // instead of the last step's values (ParameterAverage); 0: off.
+    double averageDecay = 0.0;
     double initStddev = 0.1;          // pyramid latents ~ N(0, initStddev²); offset texture zeros
     // Optional MIP-mapped EXR of per-texel mesostructure features (neumip-reference features):
     // the latents start from them instead of noise (NeuMipModel::startFromFeatures).

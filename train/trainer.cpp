@@ -20,6 +20,7 @@
 #include "train/dataset.h"
 #include "train/loss.h"
 #include "train/model.h"
+#include "train/parameter_average.h"
 #include "train/progress.h"
 #include "train/target_blur.h"
 #include "train/threads.h"
@@ -155,14 +156,15 @@ std::string runConfig(const TrainOptions& o, const Dataset& d) {
     return fmt::format(
         "dataset={} R={} L={} c={} offset={} c_off={} L_off={} hidden={} offset_hidden={} layers={} offset_layers={} iterations={} batch={} lr={} "
         "final_lr={} decay={} loss={} seed={} blur={}..{} curriculum={} init={} decoder_inputs={} cosine_factored={} "
-        "latent_lr_scale={} pyramid_curriculum={} level_decay={} init_features={} init_feature_scale={} offset_steps={} direction_scale={} min_cos={}{}",
+        "latent_lr_scale={} pyramid_curriculum={} level_decay={} init_features={} init_feature_scale={} offset_steps={} direction_scale={} min_cos={}{}{}",
         d.folder.string(), m.resolution, m.levels, m.channels, m.offset, m.offsetChannels, m.offsetLevels, m.hidden,
         m.offsetWidth(), m.layers, m.offsetDepth(), o.iterations, o.batch, o.learningRate, o.finalLearningRate, o.decayFraction, lossName(o.loss), o.seed,
         o.blurStart, o.blurEnd, o.curriculumFraction, o.initStddev, decoderInputsName(m.decoderLayout),
         m.decoderLayout.cosineFactored, o.latentLearningRateScale, o.pyramidCurriculum, o.levelDecay, o.initFeatures.string(),
         o.initFeatureScale, m.offsetSteps, m.directionScale, m.minCos,
         // Named only when set, so checkpoints written before the knee existed still resume.
-        o.logKnee != 1.0 ? fmt::format(" log_knee={}", o.logKnee) : std::string());
+        o.logKnee != 1.0 ? fmt::format(" log_knee={}", o.logKnee) : std::string(),
+        o.averageDecay > 0 ? fmt::format(" average_decay={}", o.averageDecay) : std::string());
 }
 
 // Schedules, as functions of the run's progress f in [0, 1]: the step fraction, or with
@@ -268,6 +270,11 @@ TrainResult train(const TrainOptions& optionsIn) {
                         formatDuration(state.seconds)));
     }
 
+    ParameterAverage average(o.averageDecay);
+    const std::vector<torch::Tensor> parameters = model.parameters();
+    average.restore(state.average);
+    int64_t averageFromStep = state.averageFromStep;
+
     WatchedSet watched = makeWatchedSet(targets.validation, o.validationSamplesPerLevel, o.seed);
     TrainResult result;
     result.initialPsnr = validateWatched(model, watched, L);
@@ -314,6 +321,8 @@ TrainResult train(const TrainOptions& optionsIn) {
         state.seconds = trainingSeconds;
         state.offsetFrozen = model.offsetFrozen();
         state.offsetFrozenAtStep = frozenAtStep;
+        state.average = average.tensors();
+        state.averageFromStep = averageFromStep;
         saveCheckpoint(o.checkpoint, model, adam, state);
         lastGoodCheckpointStep = step;
         lastCheckpoint = Clock::now();
@@ -362,6 +371,11 @@ TrainResult train(const TrainOptions& optionsIn) {
         }
         loss.backward();
         adam.step();
+        // The average starts where the curriculum ends: before, the latents are seen blurred.
+        if (average.enabled() && f >= o.curriculumFraction) {
+            if (!average.started()) averageFromStep = step;
+            average.update(parameters);
+        }
         ++step;
         lossSum += value;
         ++lossCount;
@@ -405,6 +419,7 @@ TrainResult train(const TrainOptions& optionsIn) {
     }
 
     // Export, read the file back (half floats) and measure what was shipped.
+    average.copyInto(parameters);
     Material material = model.toMaterial(o.name, dataset.baseRadius);
     material.description = o.description;
     saveMaterial(material, o.out, true);
@@ -444,6 +459,8 @@ TrainResult train(const TrainOptions& optionsIn) {
     t["latent_learning_rate_scale"] = o.latentLearningRateScale;
     t["pyramid_curriculum"] = o.pyramidCurriculum;
     t["level_decay"] = o.levelDecay;
+    if (o.averageDecay > 0)
+        t["parameter_average"] = {{"decay", o.averageDecay}, {"from_step", averageFromStep}};
     if (o.model.directionScale != 1.0) t["direction_scale"] = o.model.directionScale;
     if (!o.initFeatures.empty())
         t["init_features"] = {{"file", o.initFeatures.string()}, {"scale", o.initFeatureScale}};

@@ -95,6 +95,36 @@ TEST(TrainerSmoke, InterruptAndResumeReproduceTheUninterruptedRun) {
     EXPECT_EQ(a.decoder.layers[0].weight, b.decoder.layers[0].weight);
 }
 
+// The parameter average starts at the curriculum's end (step 50 of 150), is exported instead of
+// the last step's values, and survives an interruption in the checkpoint.
+TEST(TrainerSmoke, ParameterAverageIsExportedAndResumes) {
+    const auto dir = scratch("average");
+    TrainOptions o = smokeOptions(dir);
+    o.iterations = 150;
+    const TrainResult plain = train(o);
+    ASSERT_EQ(plain.stop, StopReason::Completed);
+    const Material last = loadMaterial(o.out);
+
+    o.averageDecay = 0.9;
+    o.out = dir / "averaged.neumip";
+    ASSERT_EQ(train(o).stop, StopReason::Completed);
+    const Material averaged = loadMaterial(o.out);
+    EXPECT_NE(last.decoder.layers[0].weight, averaged.decoder.layers[0].weight) << "the average was not exported";
+    EXPECT_EQ(averaged.training["parameter_average"]["decay"], 0.9);
+    EXPECT_EQ(averaged.training["parameter_average"]["from_step"], 50);
+
+    o.out = dir / "averaged_resumed.neumip";
+    o.interruptAtStep = 80;
+    ASSERT_EQ(train(o).stop, StopReason::Interrupted);
+    o.interruptAtStep = -1;
+    o.resume = true;
+    ASSERT_EQ(train(o).stop, StopReason::Completed);
+    const Material resumed = loadMaterial(o.out);
+    EXPECT_EQ(averaged.pyramid.levels[0].texels, resumed.pyramid.levels[0].texels);
+    EXPECT_EQ(averaged.decoder.layers[0].weight, resumed.decoder.layers[0].weight);
+    EXPECT_EQ(resumed.training["parameter_average"]["from_step"], 50);
+}
+
 TEST(TrainerSmoke, NonFiniteLossStopsAndKeepsTheLastGoodCheckpoint) {
     const auto dir = scratch("nan");
     TrainOptions o = smokeOptions(dir);
