@@ -418,6 +418,10 @@ TrainResult train(const TrainOptions& optionsIn) {
         return result;
     }
 
+    // With the parameter average, the last step's own held-out error first (float parameters),
+    // so one run compares the two.
+    std::vector<double> lastStepPsnr;
+    if (average.started()) lastStepPsnr = errorsOnPairs(model, targets.validation, targets.validation.pairCount()).psnr();
     // Export, read the file back (half floats) and measure what was shipped.
     average.copyInto(parameters);
     Material material = model.toMaterial(o.name, dataset.baseRadius);
@@ -460,7 +464,11 @@ TrainResult train(const TrainOptions& optionsIn) {
     t["pyramid_curriculum"] = o.pyramidCurriculum;
     t["level_decay"] = o.levelDecay;
     if (o.averageDecay > 0)
-        t["parameter_average"] = {{"decay", o.averageDecay}, {"from_step", averageFromStep}};
+        t["parameter_average"] = {{"decay", o.averageDecay},
+                                  {"from_step", averageFromStep},
+                                  {"last_step_psnr_db", lastStepPsnr},
+                                  {"last_step_measure", "the validation PSNR of the last step's float parameters, "
+                                                        "before the average replaced them"}};
     if (o.model.directionScale != 1.0) t["direction_scale"] = o.model.directionScale;
     if (!o.initFeatures.empty())
         t["init_features"] = {{"file", o.initFeatures.string()}, {"scale", o.initFeatureScale}};

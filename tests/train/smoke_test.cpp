@@ -112,6 +112,9 @@ TEST(TrainerSmoke, ParameterAverageIsExportedAndResumes) {
     EXPECT_NE(last.decoder.layers[0].weight, averaged.decoder.layers[0].weight) << "the average was not exported";
     EXPECT_EQ(averaged.training["parameter_average"]["decay"], 0.9);
     EXPECT_EQ(averaged.training["parameter_average"]["from_step"], 50);
+    // The last step's own error is recorded beside the average's: that of the plain run.
+    ASSERT_EQ(averaged.training["parameter_average"]["last_step_psnr_db"].size(), 4u);
+    EXPECT_NEAR(averaged.training["parameter_average"]["last_step_psnr_db"][0].get<double>(), plain.finalPsnr[0], 0.05);
 
     o.out = dir / "averaged_resumed.neumip";
     o.interruptAtStep = 80;
