@@ -12,6 +12,7 @@
 #   mirror   the query dataset with mirror-sampled directions datasets/NAME_qm (--mirror-fraction
 #            of scripts/make-datasets.sh; docs/dataset-format.md)
 #   grazing  the query dataset with grazing buffers datasets/NAME_qg (--grazing-fraction)
+#   grazing75 ... the same with that percentage of grazing buffers, datasets/NAME_qg75
 #   log      the log-space loss (--loss log) instead of the old one (l1; specular mse+l1)
 #   rel      the relative MSE with the prediction's scale (--loss relmse), the log loss's weighting
 #            without its bias on noisy targets
@@ -71,6 +72,7 @@ run_arm() {  # MATERIAL ARM
             queries) dataset="datasets/${material}_q" ;;
             mirror) dataset="datasets/${material}_qm" ;;
             grazing) dataset="datasets/${material}_qg" ;;
+            grazing[0-9]*) dataset="datasets/${material}_qg${option#grazing}" ;;
             log) loss=log ;;
             rel) loss=relmse ;;
             cos) extra+=(--cosine-factored) ;;
