@@ -13,6 +13,7 @@
 #            of scripts/make-datasets.sh; docs/dataset-format.md)
 #   grazing  the query dataset with grazing buffers datasets/NAME_qg (--grazing-fraction)
 #   grazing75 ... the same with that percentage of grazing buffers, datasets/NAME_qg75
+#   mirror75 ... the mirror-sampled query dataset with that percentage of ωo mirror-sampled, datasets/NAME_qm75
 #   log      the log-space loss (--loss log) instead of the old one (l1; specular mse+l1)
 #   rel      the relative MSE with the prediction's scale (--loss relmse), the log loss's weighting
 #            without its bias on noisy targets
@@ -71,6 +72,7 @@ run_arm() {  # MATERIAL ARM
             base) ;;
             queries) dataset="datasets/${material}_q" ;;
             mirror) dataset="datasets/${material}_qm" ;;
+            mirror[0-9]*) dataset="datasets/${material}_qm${option#mirror}" ;;
             grazing) dataset="datasets/${material}_qg" ;;
             grazing[0-9]*) dataset="datasets/${material}_qg${option#grazing}" ;;
             log) loss=log ;;

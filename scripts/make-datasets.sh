@@ -6,7 +6,8 @@
 #                    roughness 0.2 (glossy sources: their highlights get many samples per texel)
 #   datasets/NAME_qg query dataset as NAME_q, half of its buffers drawing ωi and ωo uniformly in solid
 #                    angle (2.5x as many directions below 20° of elevation)
-#   datasets/NAME_qgNN the same with the fraction 0.NN of the buffers so drawn (NAME_qg75: three quarters)
+#   datasets/NAME_qgNN, NAME_qmNN  the same with the fraction 0.NN of the buffers grazing or of the ωo
+#                    mirror-sampled (NAME_qg75: three quarters)
 #   datasets/NAME    image dataset: 200 training + 40 held-out direction pairs at 256²
 #   datasets/NAME_q_kK (or _qg_kK, _qm_kK) a query dataset as above with K buffers per level instead of 128
 # both with directions on the projected disk of radius 0.995, SPP paths per pixel of the
@@ -52,14 +53,14 @@ names=("$@")
 for name in "${names[@]}"; do
     if [ "$name" = wool_twisted_wide ]; then images "$name" wool_twisted --max-disk-radius 0.99; continue; fi
     base=$name buffers=128
-    if [[ $name =~ ^(.*_q(m|g[0-9]*)?)_k([0-9]+)$ ]]; then base=${BASH_REMATCH[1]} buffers=${BASH_REMATCH[3]}; fi
-    grazing=0.5
-    if [[ $base =~ ^(.*_qg)([0-9]+)$ ]]; then base=${BASH_REMATCH[1]} grazing=0.${BASH_REMATCH[2]}; fi
+    if [[ $name =~ ^(.*_q([mg][0-9]*)?)_k([0-9]+)$ ]]; then base=${BASH_REMATCH[1]} buffers=${BASH_REMATCH[3]}; fi
+    fraction=0.5
+    if [[ $base =~ ^(.*_q[mg])([0-9]+)$ ]]; then base=${BASH_REMATCH[1]} fraction=0.${BASH_REMATCH[2]}; fi
     material=${base%_q}; material=${material%_qm}; material=${material%_qg}
     [ -f "sources/$material.json" ] || { echo "make-datasets: no source sources/$material.json" >&2; exit 1; }
     start=$(date +%s)
-    if [ "$base" = "${material}_qm" ]; then queries "$name" "$material" --mirror-fraction 0.5 --mirror-roughness 0.2
-    elif [ "$base" = "${material}_qg" ]; then queries "$name" "$material" --grazing-fraction "$grazing"
+    if [ "$base" = "${material}_qm" ]; then queries "$name" "$material" --mirror-fraction "$fraction" --mirror-roughness 0.2
+    elif [ "$base" = "${material}_qg" ]; then queries "$name" "$material" --grazing-fraction "$fraction"
     elif [ "$base" != "$material" ]; then queries "$name" "$material"
     else images "$name" "$material"; fi
     echo "make-datasets: datasets/$name: $(( $(date +%s) - start )) s" >&2
