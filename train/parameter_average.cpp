@@ -4,11 +4,12 @@
 
 namespace neumip::train {
 
-void ParameterAverage::update(const std::vector<torch::Tensor>& parameters) {
+void ParameterAverage::update(const std::vector<torch::Tensor>& parameters, int64_t step) {
     if (!enabled()) return;
     torch::NoGradGuard guard;
     if (average_.empty()) {
         for (const auto& p : parameters) average_.push_back(p.detach().clone());
+        fromStep_ = step;
         return;
     }
     if (average_.size() != parameters.size()) throw std::logic_error("ParameterAverage: parameter count changed");

@@ -272,8 +272,7 @@ TrainResult train(const TrainOptions& optionsIn) {
 
     ParameterAverage average(o.averageDecay);
     const std::vector<torch::Tensor> parameters = model.parameters();
-    average.restore(state.average);
-    int64_t averageFromStep = state.averageFromStep;
+    average.restore(state.average, state.averageFromStep);
 
     WatchedSet watched = makeWatchedSet(targets.validation, o.validationSamplesPerLevel, o.seed);
     TrainResult result;
@@ -322,7 +321,7 @@ TrainResult train(const TrainOptions& optionsIn) {
         state.offsetFrozen = model.offsetFrozen();
         state.offsetFrozenAtStep = frozenAtStep;
         state.average = average.tensors();
-        state.averageFromStep = averageFromStep;
+        state.averageFromStep = average.fromStep();
         saveCheckpoint(o.checkpoint, model, adam, state);
         lastGoodCheckpointStep = step;
         lastCheckpoint = Clock::now();
@@ -372,10 +371,7 @@ TrainResult train(const TrainOptions& optionsIn) {
         loss.backward();
         adam.step();
         // The average starts where the curriculum ends: before, the latents are seen blurred.
-        if (average.enabled() && f >= o.curriculumFraction) {
-            if (!average.started()) averageFromStep = step;
-            average.update(parameters);
-        }
+        if (f >= o.curriculumFraction) average.update(parameters, step);
         ++step;
         lossSum += value;
         ++lossCount;
@@ -465,7 +461,7 @@ TrainResult train(const TrainOptions& optionsIn) {
     t["level_decay"] = o.levelDecay;
     if (o.averageDecay > 0)
         t["parameter_average"] = {{"decay", o.averageDecay},
-                                  {"from_step", averageFromStep},
+                                  {"from_step", average.fromStep()},
                                   {"last_step_psnr_db", lastStepPsnr},
                                   {"last_step_measure", "the validation PSNR of the last step's float parameters, "
                                                         "before the average replaced them"}};

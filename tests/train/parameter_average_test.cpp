@@ -11,11 +11,13 @@ TEST(ParameterAverage, FirstUpdateCopiesThenBlends) {
     torch::Tensor p = torch::tensor({1.0f, -2.0f});
     ParameterAverage average(0.75);
     EXPECT_FALSE(average.started());
-    average.update({p});
+    average.update({p}, 7);
     ASSERT_TRUE(average.started());
+    EXPECT_EQ(average.fromStep(), 7);
     EXPECT_TRUE(torch::equal(average.tensors()[0], p));
     p.copy_(torch::tensor({5.0f, 2.0f}));
-    average.update({p});  // 0.75 * old + 0.25 * new
+    average.update({p}, 8);  // 0.75 * old + 0.25 * new
+    EXPECT_EQ(average.fromStep(), 7);
     EXPECT_TRUE(torch::allclose(average.tensors()[0], torch::tensor({2.0f, -1.0f})));
     average.copyInto({p});
     EXPECT_TRUE(torch::allclose(p, torch::tensor({2.0f, -1.0f})));
@@ -24,7 +26,7 @@ TEST(ParameterAverage, FirstUpdateCopiesThenBlends) {
 TEST(ParameterAverage, DisabledDoesNothing) {
     torch::Tensor p = torch::tensor({3.0f});
     ParameterAverage off(0.0);
-    off.update({p});
+    off.update({p}, 0);
     EXPECT_FALSE(off.started());
     p.fill_(4.0f);
     off.copyInto({p});
