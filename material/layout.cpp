@@ -2,12 +2,26 @@
 
 namespace neumip::layout {
 
-int headOutputs(Head head) { return head == Head::YuvExpShadow ? 6 : 3; }
+int headOutputs(Head head) {
+    switch (head) {
+        case Head::YuvExpShadow: return 6;
+        case Head::Rgb: return 3;
+        case Head::YuvExpShadowGgx: return 12;
+    }
+    return 0;
+}
 
-const char* headName(Head head) { return head == Head::YuvExpShadow ? "yuv_exp_shadow" : "rgb"; }
+const char* headName(Head head) {
+    switch (head) {
+        case Head::YuvExpShadow: return "yuv_exp_shadow";
+        case Head::Rgb: return "rgb";
+        case Head::YuvExpShadowGgx: return "yuv_exp_shadow_ggx";
+    }
+    return "?";
+}
 
 bool parseHead(const std::string& name, Head& head) {
-    for (Head h : {Head::YuvExpShadow, Head::Rgb})
+    for (Head h : {Head::YuvExpShadow, Head::Rgb, Head::YuvExpShadowGgx})
         if (name == headName(h)) {
             head = h;
             return true;
