@@ -6,7 +6,6 @@ vec3 boundedExp(vec3 x) { return exp(min(x, vec3(kMaxLogRadiance))); }
 
 float offsetCosine(float cosTheta, float minCos) { return max(cosTheta, minCos); }
 
-float sigmoid(float x) { return 1.0 / (1.0 + exp(-x)); }
 vec3 sigmoid(vec3 x) { return 1.0 / (1.0 + exp(-x)); }
 
 vec3 finiteOrZero(vec3 c) {

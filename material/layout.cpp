@@ -2,26 +2,12 @@
 
 namespace neumip::layout {
 
-int headOutputs(Head head) {
-    switch (head) {
-        case Head::YuvExpShadow: return 6;
-        case Head::Rgb: return 3;
-        case Head::YuvExpShadowGgx: return 12;
-    }
-    return 0;
-}
+int headOutputs(Head head) { return head == Head::YuvExpShadow ? 6 : 3; }
 
-const char* headName(Head head) {
-    switch (head) {
-        case Head::YuvExpShadow: return "yuv_exp_shadow";
-        case Head::Rgb: return "rgb";
-        case Head::YuvExpShadowGgx: return "yuv_exp_shadow_ggx";
-    }
-    return "?";
-}
+const char* headName(Head head) { return head == Head::YuvExpShadow ? "yuv_exp_shadow" : "rgb"; }
 
 bool parseHead(const std::string& name, Head& head) {
-    for (Head h : {Head::YuvExpShadow, Head::Rgb, Head::YuvExpShadowGgx})
+    for (Head h : {Head::YuvExpShadow, Head::Rgb})
         if (name == headName(h)) {
             head = h;
             return true;

@@ -12,15 +12,7 @@ namespace neumip {
 
 // The decoder's output head. "yuv_exp_shadow": 6 outputs y, rgb = max(0, (exp(A y[0..2]) - 1)
 // (kShadowFloor + sigmoid(y[3..5]))), A = kYuvToRgb. "rgb": 3 outputs taken as they are.
-// "yuv_exp_shadow_ggx" (format version 4): 12 outputs, the same plus a GGX lobe inside the
-// shadow factor, rgb = max(0, (exp(A y[0..2]) - 1 + k D(n, h)) (kShadowFloor + sigmoid(y[3..5])))
-// with k = exp(min(y[6..8] + kLobeLogBias, kMaxLogRadiance)) per channel, the lobe's normal
-// n = normalize(y[9], y[10], 1), its roughness α = kLobeMinAlpha + (1 - kLobeMinAlpha)
-// sigmoid(y[11]), h = normalize(ωi + ωo) and the GGX distribution
-// D = α² / (π (1 - max(n·h, 0)² (1 - α²))²) (at most 1 / (π α²); computed as
-// docs/conventions.md, "The GGX lobe head", says). A sharp highlight is one
-// texel's n and α: an MLP of this size draws such a lobe of h only coarsely.
-enum class Head { YuvExpShadow, Rgb, YuvExpShadowGgx };
+enum class Head { YuvExpShadow, Rgb };
 
 // A direction input of the decoder: two values, the x and y of a unit vector of the local
 // frame. Wi, Wo: ωi, ωo. Half: the half vector normalize(ωi + ωo).
@@ -52,10 +44,6 @@ inline constexpr float kShadowFloor = 0.1f;
 // exp(min(x, kMaxLogRadiance)): e^20 ≈ 4.9e8 stays finite after any light intensity the tools
 // accept (docs/conventions.md, "Numeric guards").
 inline constexpr float kMaxLogRadiance = 20.0f;
-// The GGX lobe of yuv_exp_shadow_ggx: its weight starts near e^-3 (the lobe dim beside the
-// diffuse part at initialisation), and α stays above 0.02 (D at most 796: finite in half floats).
-inline constexpr float kLobeLogBias = -3.0f;
-inline constexpr float kLobeMinAlpha = 0.02f;
 // Latent channels a texture may have (evaluators keep them in fixed arrays of this size).
 inline constexpr int kMaxLatentChannels = 16;
 // The offset network reads [T_off(u), ωo.x, ωo.y] and gives the ray depth r.
@@ -67,9 +55,7 @@ constexpr int rgbaTextures(int channels) { return (channels + kChannelsPerTextur
 
 int headOutputs(Head head);
 const char* headName(Head head);
-// Whether the head has the GGX lobe (and needs the half vector).
-inline bool headHasLobe(Head head) { return head == Head::YuvExpShadowGgx; }
-// "yuv_exp_shadow" / "rgb" / "yuv_exp_shadow_ggx"; false for an unknown name.
+// "yuv_exp_shadow" / "rgb"; false for an unknown name.
 bool parseHead(const std::string& name, Head& head);
 
 // "wi", "wo", "half": the names material.json uses.

@@ -172,9 +172,7 @@ Material loadMaterial(const fs::path& folder) {
     m.decoder = readNetwork(decoder["network"]);
     const std::string head = decoder["head"].string();
     if (!layout::parseHead(head, m.head))
-        decoder.child("head").fail(fmt::format("unknown head \"{}\" (known: yuv_exp_shadow, rgb, yuv_exp_shadow_ggx)", head));
-    if (layout::headHasLobe(m.head) && version < 4)
-        decoder.child("head").fail(fmt::format("\"{}\" needs version 4, the file is version {}", head, version));
+        decoder.child("head").fail(fmt::format("unknown head \"{}\" (known: yuv_exp_shadow, rgb)", head));
     if (version == 1) {
         decoder.onlyKeys({"network", "head"});
     } else {

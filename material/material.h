@@ -15,8 +15,7 @@ namespace neumip {
 
 // Version 2 adds decoder.inputs and decoder.cosine_factored; version 1 files mean
 // ["wi", "wo"] and false, and still load. Version 3 adds offset.steps; older files mean 1.
-// Version 4 adds the decoder head "yuv_exp_shadow_ggx" (material/layout.h).
-inline constexpr int kMaterialVersion = 4;
+inline constexpr int kMaterialVersion = 3;
 inline constexpr int kMaxOffsetSteps = 8;
 
 struct MaterialError : std::runtime_error {

@@ -87,15 +87,9 @@ Material makeTestMaterial(const TestMaterialOptions& o) {
     }
     m.decoderLayout = o.decoderLayout;
     m.decoder = randomMlp(widths(o.decoderLayout.inputs(o.channels), o.hidden, o.hiddenLayers,
-                                 layout::headOutputs(o.head)), 0.3f, random);
+                                 layout::headOutputs(Head::YuvExpShadow)), 0.3f, random);
     m.decoder.layers.back().bias[0] = 0.4f;  // Y: exp(0.4) - 1 ≈ 0.5, a mid-grey material
-    if (layout::headHasLobe(o.head)) {
-        // A visible, fairly sharp highlight: weight e^(2 - 3) ≈ 0.37, α ≈ 0.14.
-        auto& bias = m.decoder.layers.back().bias;
-        for (int k = 6; k < 9; ++k) bias[k] = 2.0f;
-        bias[11] = -2.0f;
-    }
-    m.head = o.head;
+    m.head = Head::YuvExpShadow;
     return m;
 }
 

@@ -17,7 +17,6 @@ struct TestMaterialOptions {
     int hiddenLayers = 3; // 4 linear layers in all, as in the paper
     int offsetHiddenLayers = 0; // hidden layers of the offset network; 0: `hiddenLayers`
     int offsetSteps = 1;  // fixed-point steps of the offset (OffsetModule::steps)
-    Head head = Head::YuvExpShadow;  // yuv_exp_shadow or yuv_exp_shadow_ggx
     uint32_t seed = 1;
     DecoderLayout decoderLayout;  // the decoder's direction inputs and cosine factor
 };

@@ -8,12 +8,8 @@
 
 namespace neumip {
 
-// The GGX distribution D(n, h) of the yuv_exp_shadow_ggx head (material/layout.h), n and α from
-// the decoder's outputs y[9..11].
-float ggxLobe(const float* y, glm::vec3 h);
 // The head of material/layout.h; with `shadow` false the factor (kShadowFloor + sigmoid) is 1.
-// h: the half vector, read by the lobe head only.
-glm::vec3 applyHead(Head head, const float* y, bool shadow, glm::vec3 h);
+glm::vec3 applyHead(Head head, const float* y, bool shadow);
 // The decoder's direction inputs in the layout's order (2 values each) appended to `out`.
 void appendDirectionInputs(const DecoderLayout& layout, glm::vec3 wi, glm::vec3 wo, std::vector<float>& out);
 // M: the head's output, times cos θi when the layout factors the cosine out.

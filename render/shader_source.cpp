@@ -53,11 +53,8 @@ namespace {
 // The model's constants (material/layout.h) as GLSL, before guards.glsl, which uses them; the
 // YUV -> RGB product is spelled out term by term, leaving out zero coefficients.
 std::string modelConstantsGlsl() {
-    std::string code = fmt::format(
-        "const float kMaxLogRadiance = {};\nconst float kShadowFloor = {};\nconst float kLobeLogBias = {};\n"
-        "const float kLobeMinAlpha = {};\n",
-        glslFloat(layout::kMaxLogRadiance), glslFloat(layout::kShadowFloor), glslFloat(layout::kLobeLogBias),
-        glslFloat(layout::kLobeMinAlpha));
+    std::string code = fmt::format("const float kMaxLogRadiance = {};\nconst float kShadowFloor = {};\n",
+                                   glslFloat(layout::kMaxLogRadiance), glslFloat(layout::kShadowFloor));
     const char* yuv[3] = {"Y", "U", "V"};
     std::string rows;
     for (int k = 0; k < 3; ++k) {
@@ -190,8 +187,7 @@ ShaderSources generateShaders(const Material& m, const Shot& shot, const ShaderO
     define("LATENT_TEXTURES", std::to_string(layout::rgbaTextures(m.pyramid.channels)));
     define("HEAD_OUTPUTS", std::to_string(layout::headOutputs(m.head)));
     define("COSINE_FACTORED", m.decoderLayout.cosineFactored ? "1" : "0");
-    define("HEAD_YUV_EXP_SHADOW", m.head == Head::YuvExpShadow || m.head == Head::YuvExpShadowGgx ? "1" : "0");
-    define("HEAD_GGX_LOBE", layout::headHasLobe(m.head) ? "1" : "0");
+    define("HEAD_YUV_EXP_SHADOW", m.head == Head::YuvExpShadow ? "1" : "0");
     define("HAS_OFFSET", hasOffset ? "1" : "0");
     define("OFFSET_ENABLED", general ? "uOffsetEnabled" : "true");
 

@@ -19,7 +19,6 @@
 #            without its bias on noisy targets
 #   cos      the cosine factored out of the decoder (--cosine-factored)
 #   half     the half vector as a third decoder input (--decoder-inputs wi wo half)
-#   ggx      the decoder head with a GGX lobe per texel (--head yuv_exp_shadow_ggx, material/layout.h)
 #   pyr      the authors' blur curriculum on every pyramid level (--pyramid-curriculum)
 #   lr10 ... the latents' learning rate 10x (or N x) the networks' (--latent-lr-scale N)
 #   c12, h16, o12 ...  other latent channels / network widths / offset network width (--offset-hidden)
@@ -81,7 +80,6 @@ run_arm() {  # MATERIAL ARM
             cos) extra+=(--cosine-factored) ;;
             half) extra+=(--decoder-inputs wi wo half) ;;
             pyr) extra+=(--pyramid-curriculum) ;;
-            ggx) extra+=(--head yuv_exp_shadow_ggx) ;;
             lr[0-9]*) extra+=(--latent-lr-scale "${option#lr}") ;;
             c[0-9]*) extra+=(--channels "${option#c}") ;;
             h[0-9]*) extra+=(--hidden "${option#h}") ;;

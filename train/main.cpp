@@ -78,10 +78,6 @@ int main(int argc, char** argv) {
         ->capture_default_str()->check(CLI::Range(0.0, 0.99999));
     app.add_flag("--pyramid-curriculum", o.pyramidCurriculum,
                  "blur the pyramid levels too during the curriculum (sigma / 2^level)");
-    std::string head = neumip::layout::headName(o.model.head);
-    app.add_option("--head", head,
-                   "decoder head: yuv_exp_shadow, or yuv_exp_shadow_ggx (plus a GGX lobe of h per texel, material/layout.h)")
-        ->capture_default_str()->check(CLI::IsMember({"yuv_exp_shadow", "yuv_exp_shadow_ggx"}));
     app.add_flag("--cosine-factored", o.model.decoderLayout.cosineFactored,
                  "the decoder predicts M / cos(theta_i); cos(theta_i) is multiplied back");
     app.add_option("--seed", o.seed, "seed of the initialisation and of the query stream")->capture_default_str();
@@ -112,7 +108,6 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "neumip-train: --log-knee shapes the log loss only (give --loss log)\n");
         return 2;
     }
-    neumip::layout::parseHead(head, o.model.head);
     o.model.decoderLayout.directions.clear();
     for (const std::string& name : decoderInputs) {
         neumip::DirectionInput d;

@@ -98,22 +98,10 @@ torch::Tensor circulantGaussian(int n, double sigma) {
     return k;
 }
 
-// normalize(ωi + ωo) [B, 3] (model/guards.h's halfVector; ωi, ωo above the surface never cancel).
-torch::Tensor halfVector(const torch::Tensor& wi, const torch::Tensor& wo) {
+// x, y of normalize(ωi + ωo) (model/guards.h's halfVector; ωi, ωo above the surface never cancel).
+torch::Tensor halfVectorXy(const torch::Tensor& wi, const torch::Tensor& wo) {
     auto h = wi + wo;
-    return h / torch::clamp_min(h.norm(2, 1, true), 1e-8);
-}
-
-// The GGX distribution D(n, h) of the yuv_exp_shadow_ggx head [B, 1] (model/decoder.cpp's ggxLobe).
-torch::Tensor ggxLobe(const torch::Tensor& y, const torch::Tensor& h) {
-    auto n = torch::cat({y.slice(1, 9, 11), torch::ones({y.size(0), 1})}, 1);
-    n = n / n.norm(2, 1, true);
-    auto alpha = layout::kLobeMinAlpha + (1.0 - layout::kLobeMinAlpha) * torch::sigmoid(y.slice(1, 11, 12));
-    auto a2 = alpha * alpha;
-    auto c = (n * h).sum(1, true);
-    auto s = torch::linalg_cross(n, h, 1);
-    auto t = torch::where(c > 0, s.square().sum(1, true) + c * c * a2, torch::ones_like(c));
-    return a2 / (M_PI * t * t);
+    return (h / torch::clamp_min(h.norm(2, 1, true), 1e-8)).slice(1, 0, 2);
 }
 
 // K x for the circulant Gaussian K on n rows of x [n, m]. The kernel is truncated at 4σ, so K has
@@ -178,8 +166,7 @@ torch::Tensor periodicBlur(const torch::Tensor& texture, int size, double sigma,
     return t.view({size, size, c}).transpose(0, 1).reshape({size * size, c});
 }
 
-torch::Tensor outputHead(const torch::Tensor& y, Head head, const torch::Tensor& wi, const torch::Tensor& wo,
-                         bool nonNegative) {
+torch::Tensor yuvExpShadow(const torch::Tensor& y, bool nonNegative) {
     static const torch::Tensor A = [] {
         auto a = torch::empty({3, 3});
         for (int r = 0; r < 3; ++r)
@@ -188,12 +175,7 @@ torch::Tensor outputHead(const torch::Tensor& y, Head head, const torch::Tensor&
     }();
     auto logRgb = torch::matmul(y.slice(1, 0, 3), A.t());
     auto shadow = layout::kShadowFloor + torch::sigmoid(y.slice(1, 3, 6));
-    auto radiance = torch::exp(torch::clamp_max(logRgb, double(layout::kMaxLogRadiance))) - 1.0;
-    if (layout::headHasLobe(head)) {
-        auto weight = torch::exp(torch::clamp_max(y.slice(1, 6, 9) + layout::kLobeLogBias, double(layout::kMaxLogRadiance)));
-        radiance = radiance + weight * ggxLobe(y, halfVector(wi, wo));
-    }
-    auto rgb = radiance * shadow;
+    auto rgb = (torch::exp(torch::clamp_max(logRgb, double(layout::kMaxLogRadiance))) - 1.0) * shadow;
     return nonNegative ? torch::relu(rgb) : rgb;
 }
 
@@ -214,7 +196,7 @@ NeuMipModel::NeuMipModel(const ModelOptions& options, uint64_t seed, double init
                                   options.offsetDepth(), layout::kOffsetOutputs));
     }
     decoder_ = register_module("decoder", mlp(options.decoderLayout.inputs(options.channels), options.hidden,
-                                              options.layers, layout::headOutputs(options.head)));
+                                              options.layers, layout::headOutputs(Head::YuvExpShadow)));
 }
 
 std::vector<torch::Tensor> NeuMipModel::offsetLevels() {
@@ -326,12 +308,12 @@ torch::Tensor NeuMipModel::forward(const QueryBatch& q, bool nonNegative) {
     for (DirectionInput d : options_.decoderLayout.directions) {
         if (d == DirectionInput::Wi) inputs.push_back(q.wi.slice(1, 0, 2));
         if (d == DirectionInput::Wo) inputs.push_back(woxy);
-        if (d == DirectionInput::Half) inputs.push_back(halfVector(q.wi, q.wo).slice(1, 0, 2));
+        if (d == DirectionInput::Half) inputs.push_back(halfVectorXy(q.wi, q.wo));
     }
     if (options_.directionScale != 1.0)
         for (auto& input : inputs) input = input * options_.directionScale;
     inputs.push_back(v);
-    auto rgb = outputHead(decoder_->forward(torch::cat(inputs, 1)), options_.head, q.wi, q.wo, nonNegative);
+    auto rgb = yuvExpShadow(decoder_->forward(torch::cat(inputs, 1)), nonNegative);
     return options_.decoderLayout.cosineFactored ? rgb * q.wi.slice(1, 2, 3) : rgb;
 }
 
@@ -355,7 +337,7 @@ Material NeuMipModel::toMaterial(const std::string& name, float baseRadius) {
     m.decoder = exportMlp(decoder_);
     scaleDirectionColumns(m.decoder, options_.decoderLayout, float(options_.directionScale));
     m.decoderLayout = options_.decoderLayout;
-    m.head = options_.head;
+    m.head = Head::YuvExpShadow;
     return m;
 }
 
@@ -386,9 +368,7 @@ void NeuMipModel::loadFrom(const Material& material) {
     Mlp decoder = material.decoder;
     scaleDirectionColumns(decoder, options_.decoderLayout, float(1.0 / options_.directionScale));
     importMlp(decoder_, decoder, "decoder");
-    if (material.head != options_.head)
-        throw std::runtime_error(fmt::format("material's head is {}, the model's {}", layout::headName(material.head),
-                                             layout::headName(options_.head)));
+    if (material.head != Head::YuvExpShadow) throw std::runtime_error("only the yuv_exp_shadow head is trained");
 }
 
 }  // namespace neumip::train

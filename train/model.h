@@ -1,7 +1,7 @@
 #pragma once
 // The NeuMIP model as torch parameters (NEUMIP.md §3-5): latent pyramid (each level its own
 // tensor), optional neural offset (texture T_off level 0 + network F_off) and decoder F with the
-// yuv_exp_shadow head or its GGX lobe variant. Converts to and from neumip::Material for export and for tests.
+// yuv_exp_shadow head. Converts to and from neumip::Material for export and for tests.
 #include <torch/torch.h>
 
 #include "material/material.h"
@@ -76,9 +76,7 @@ private:
 // banded = false multiplies by the dense circulant instead (the same taps; the bench's comparison).
 torch::Tensor periodicBlur(const torch::Tensor& texture, int size, double sigma, bool banded = true);
 
-// The yuv_exp_shadow head of NEUMIP.md §5 with the boundedExp guard of docs/conventions.md, or
-// yuv_exp_shadow_ggx (material/layout.h), which reads the half vector of ωi, ωo [B, 3].
-torch::Tensor outputHead(const torch::Tensor& y, Head head, const torch::Tensor& wi, const torch::Tensor& wo,
-                         bool nonNegative = true);
+// The yuv_exp_shadow head of NEUMIP.md §5 with the boundedExp guard of docs/conventions.md.
+torch::Tensor yuvExpShadow(const torch::Tensor& y, bool nonNegative = true);
 
 }  // namespace neumip::train

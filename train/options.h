@@ -45,7 +45,6 @@ struct ModelOptions {
     // shadow edge at a grazing light) as fast as the latents' features.
     double directionScale = 1.0;
     DecoderLayout decoderLayout;  // the decoder's direction inputs and whether cos θi is factored out
-    Head head = Head::YuvExpShadow;  // yuv_exp_shadow or yuv_exp_shadow_ggx (material/layout.h)
 };
 
 struct TrainOptions {

@@ -1,7 +1,6 @@
 // The model layout in the file (material/layout.h, NEUMIP.md §5-6): version 2 declares the
 // decoder's direction inputs and the factored-out cosine; version 1 files keep loading with the
-// defaults; version 3 adds the offset's fixed-point steps (older files: 1); version 4 the GGX lobe
-// head; unknown keys are refused.
+// defaults; version 3 adds the offset's fixed-point steps (older files: 1); unknown keys are refused.
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -46,7 +45,7 @@ TEST(MaterialLayout, Version2RoundTripsInputsAndCosineFactor) {
     const fs::path dir = scratch("v2");
     saveMaterial(makeTestMaterial(o), dir, false);
     const json j = readJson(dir / "material.json");
-    EXPECT_EQ(j["version"], kMaterialVersion);
+    EXPECT_EQ(j["version"], 3);
     EXPECT_EQ(j["decoder"]["inputs"], json::array({"half", "wi", "wo"}));
     EXPECT_EQ(j["decoder"]["cosine_factored"], true);
     const Material m = loadMaterial(dir);
@@ -59,17 +58,6 @@ TEST(MaterialLayout, Version3RoundTripsOffsetSteps) {
     saveMaterial(makeTestMaterial({.resolution = 16, .levels = 3, .offsetSteps = 2}), dir, false);
     EXPECT_EQ(readJson(dir / "material.json")["offset"]["steps"], 2);
     EXPECT_EQ(loadMaterial(dir).offset->steps, 2);
-}
-
-TEST(MaterialLayout, Version4RoundTripsTheLobeHead) {
-    const fs::path dir = scratch("v4");
-    saveMaterial(makeTestMaterial({.resolution = 16, .levels = 3, .head = Head::YuvExpShadowGgx}), dir, false);
-    const json j = readJson(dir / "material.json");
-    EXPECT_EQ(j["version"], 4);
-    EXPECT_EQ(j["decoder"]["head"], "yuv_exp_shadow_ggx");
-    const Material m = loadMaterial(dir);
-    EXPECT_EQ(m.head, Head::YuvExpShadowGgx);
-    EXPECT_EQ(m.decoder.outputs(), 12);
 }
 
 TEST(MaterialLayout, Version2MeansOneOffsetStep) {
@@ -118,11 +106,7 @@ TEST(MaterialLayout, RefusesWhatDoesNotFit) {
     expectRefused([](json& j) { j["decoder"]["inputs"] = json::array(); }, "decoder.inputs");
     expectRefused([](json& j) { j["decoder"]["cosine_factored"] = "yes"; }, "decoder.cosine_factored");
     expectRefused([](json& j) { j["decoder"].erase("cosine_factored"); }, "decoder.cosine_factored");
-    expectRefused([](json& j) { j["version"] = kMaterialVersion + 1; }, "\"version\"");
-    // The lobe head is version 4's: an older file that names it is refused, not misread.
-    expectRefused([](json& j) { j["decoder"]["head"] = "yuv_exp_shadow_ggx"; j["version"] = 3; }, "decoder.head");
-    // Its 12 outputs are checked against the network.
-    expectRefused([](json& j) { j["decoder"]["head"] = "yuv_exp_shadow_ggx"; }, "decoder.network");
+    expectRefused([](json& j) { j["version"] = 4; }, "\"version\"");
     expectRefused([](json& j) { j["offset"]["steps"] = 0; }, "offset.steps");
     expectRefused([](json& j) { j["offset"]["steps"] = kMaxOffsetSteps + 1; }, "offset.steps");
     expectRefused([](json& j) { j["offset"].erase("steps"); }, "offset.steps");

@@ -137,32 +137,6 @@ TEST(GlVsCpu, OffsetStepsMatch) {
     });
 }
 
-TEST(GlVsCpu, GgxLobeHeadMatches) {
-    // A version-4 head with the GGX lobe: mirror pairs (h at the normal, where the lobe peaks),
-    // pairs off the mirror, grazing ones. The lobe makes values of several units, and float
-    // roundings are relative, so the bound is kFlatTolerance relative to the brightest channel
-    // (at least 1): still 1e4 times smaller than a wrong α, n or weight would make.
-    TestMaterialOptions o;
-    o.head = Head::YuvExpShadowGgx;
-    o.decoderLayout.directions = {DirectionInput::Wi, DirectionInput::Wo, DirectionInput::Half};
-    o.decoderLayout.cosineFactored = true;
-    const Material m = loadedTestMaterial(o, "ggx");
-    ASSERT_EQ(m.head, Head::YuvExpShadowGgx);
-    Renderer renderer(osmesaContext());
-    renderer.setMaterial(m);
-    float brightest = 0.0f;
-    for (const FlatCase& c : std::initializer_list<FlatCase>{
-             {{0.3f, 0.2f}, {-0.3f, -0.2f}, 0.0f}, {{0.0f, 0.0f}, {0.0f, 0.0f}, 1.0f}, {{-0.6f, 0.1f}, {0.6f, -0.1f}, 2.5f},
-             {{-0.6f, 0.1f}, {0.4f, -0.3f}, 0.0f}, {{0.95f, 0.0f}, {-0.2f, 0.5f}, 1.5f}, {{0.2f, 0.3f}, {-0.9f, -0.3f}, 4.0f}}) {
-        const FlatComparison r = compareFlatShot(renderer, m, c.wi, c.wo, c.level);
-        EXPECT_LT(r.worst, kFlatTolerance * std::max(1.0f, r.brightest))
-            << "level " << c.level << " wi " << c.wi.x << "," << c.wi.y << " wo " << c.wo.x << "," << c.wo.y;
-        brightest = std::max(brightest, r.brightest);
-    }
-    // The lobe is there: at the mirror pair it lifts M well above the diffuse part's ~0.5.
-    EXPECT_GT(brightest, 2.0f) << "the comparison needs the lobe lit";
-}
-
 TEST(GlVsCpu, ShippedTrainedMaterialsMatchInTextureSpace) {
     namespace fs = std::filesystem;
     int checked = 0;

@@ -31,7 +31,6 @@ ModelOptions optionsOf(const Material& m) {
     o.hidden = m.decoder.layers.front().outputs;
     o.layers = int(m.decoder.layers.size());
     o.decoderLayout = m.decoderLayout;
-    o.head = m.head;
     return o;
 }
 
@@ -50,9 +49,7 @@ glm::vec3 hemisphere(std::mt19937& rng) {
     return {r * std::cos(phi), r * std::sin(phi), z};
 }
 
-// mirrorPairs: every other query's ωo is near the mirror of its ωi (h within ~6° of the normal),
-// where a GGX lobe head peaks.
-void compareAtRandomQueries(const Material& material, double directionScale = 1.0, bool mirrorPairs = false) {
+void compareAtRandomQueries(const Material& material, double directionScale = 1.0) {
     ModelOptions options = optionsOf(material);
     options.directionScale = directionScale;
     NeuMipModel model(options);
@@ -69,8 +66,6 @@ void compareAtRandomQueries(const Material& material, double directionScale = 1.
         x.sigma = material.baseRadius * std::exp2(-1.0f + (L + 1.5f) * unit(rng));
         x.wi = hemisphere(rng);
         x.wo = hemisphere(rng);
-        if (mirrorPairs && b % 2) x.wo = glm::normalize(glm::vec3(-x.wi.x, -x.wi.y, x.wi.z) + 0.1f * (x.wo - glm::vec3(0, 0, 1)));
-        if (x.wo.z <= 0.02f) x.wo = hemisphere(rng);
         q.uv[b][0] = x.uv.x, q.uv[b][1] = x.uv.y;
         q.level[b] = pyramidLevel(x.sigma, material.baseRadius, L);
         q.wi[b][0] = x.wi.x, q.wi[b][1] = x.wi.y, q.wi[b][2] = x.wi.z;
@@ -114,14 +109,6 @@ TEST(TrainerForward, EqualsPlainEvaluationWithHalfVectorAndFactoredCosine) {
     o.decoderLayout.directions = {DirectionInput::Wi, DirectionInput::Wo, DirectionInput::Half};
     o.decoderLayout.cosineFactored = true;
     compareAtRandomQueries(makeTestMaterial(o));
-}
-
-TEST(TrainerForward, EqualsPlainEvaluationWithTheGgxLobeHead) {
-    TestMaterialOptions o = smallMaterialOptions(13);
-    o.head = Head::YuvExpShadowGgx;
-    o.decoderLayout.directions = {DirectionInput::Wi, DirectionInput::Wo, DirectionInput::Half};
-    o.decoderLayout.cosineFactored = true;
-    compareAtRandomQueries(makeTestMaterial(o), 1.0, true);
 }
 
 TEST(TrainerForward, EqualsPlainEvaluationWithNetworksOfDifferentDepths) {
