@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Splits one report view's error into bias and the rest (docs/training.md, "A GGX lobe").
 
-    scripts/view_error_split.py MATERIAL.neumip VIEW [--threshold 4] [--capture build/app/neumip-capture]
+    scripts/view_error_split.py MATERIAL.neumip VIEW [--threshold 4]     (BUILD: default build)
 
 Renders VIEW of scenes/evaluation/plane_views.json with MATERIAL through neumip-capture (OSMesa,
 linear EXR) and compares it with each cached reference render of that view and the material's
@@ -19,18 +19,10 @@ import sys
 import tempfile
 
 import numpy as np
-import OpenImageIO as oiio
+
+from make_card import capture_binary, psnr, read_exr
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-
-
-def read_rgb(path):
-    image = oiio.ImageInput.open(path)
-    if image is None:
-        sys.exit(f"view_error_split: cannot read {path}: {oiio.geterror()}")
-    pixels = image.read_image(format="float")
-    image.close()
-    return pixels[..., :3]
 
 
 def main():
@@ -38,8 +30,8 @@ def main():
     parser.add_argument("material")
     parser.add_argument("view")
     parser.add_argument("--threshold", type=float, default=4.0)
-    parser.add_argument("--capture", default=os.path.join(ROOT, "build/app/neumip-capture"))
     args = parser.parse_args()
+    capture = capture_binary("build")
 
     views = json.load(open(os.path.join(ROOT, "scenes/evaluation/plane_views.json")))
     shots = [s for s in views["shots"] if s["name"] == args.view]
@@ -61,26 +53,25 @@ def main():
         scene = {"defaults": dict(views["defaults"], material=os.path.abspath(args.material)), "shots": [shot]}
         with open(os.path.join(tmp, "scene.json"), "w") as f:
             json.dump(scene, f)
-        subprocess.run([args.capture, "--backend", "osmesa", "scene.json"], cwd=tmp, check=True,
+        subprocess.run([os.path.abspath(capture), "--backend", "osmesa", "scene.json"], cwd=tmp, check=True,
                        stdout=subprocess.DEVNULL)
-        render = read_rgb(os.path.join(tmp, "view.exr"))
+        render = read_exr(os.path.join(tmp, "view.exr"))
 
-    for path in references:
-        ref = read_rgb(path)
+    images = [read_exr(path) for path in references]
+    for path, ref in zip(references, images):
         d = render - ref
         mse = float((d ** 2).mean())
         bright = ref.max(axis=-1) > args.threshold
         print(f"{args.view} against {os.path.relpath(path, ROOT)}:")
-        print(f"  PSNR {10 * np.log10(1 / mse):.2f} dB linear; reference mean {ref.mean(axis=(0, 1)).round(4)}, "
+        print(f"  PSNR {psnr(render, ref):.2f} dB linear; reference mean {ref.mean(axis=(0, 1)).round(4)}, "
               f"render mean {render.mean(axis=(0, 1)).round(4)}")
         print(f"  bias share of the squared error {d.mean() ** 2 / mse:.4f}; reference values above 1: "
               f"{(ref > 1).mean():.3f} (mean {ref.mean():.3f}, peak {ref.max():.2f})")
         if bright.any():
             print(f"  pixels above {args.threshold}: {bright.mean():.3f}, mean relative error "
                   f"{np.abs(d)[bright].mean() / ref[bright].mean():.4f}")
-    if len(references) == 2:
-        a, b = (read_rgb(p) for p in references)
-        print(f"  the two references against each other: {10 * np.log10(1 / float(((a - b) ** 2).mean())):.2f} dB")
+    if len(images) == 2:
+        print(f"  the two references against each other: {psnr(*images):.2f} dB")
 
 
 if __name__ == "__main__":
