@@ -11,7 +11,6 @@ add_library(neumip_reference_lib STATIC
   source.cpp
   periodic_scene.cpp
   transport.cpp
-  gaussian.cpp
   footprint_image.cpp
   progress.cpp
   sampler.cpp

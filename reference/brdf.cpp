@@ -62,20 +62,8 @@ float brdfPdf(const BrdfParameters& p, const glm::vec3& wi, const glm::vec3& wo)
 }
 
 glm::vec3 sampleCosineHemisphere(float xi0, float xi1) {
-    // Shirley-Chiu concentric map of the square onto the disk, lifted to the hemisphere (Malley):
-    // it keeps a stratum of the square compact on the disk, where the polar map stretches the
-    // strata near the pole into thin wedges.
-    const float a = 2.0f * xi0 - 1.0f, b = 2.0f * xi1 - 1.0f;
-    float r = 0.0f, phi = 0.0f;
-    if (std::abs(a) > std::abs(b)) {
-        r = a;
-        phi = (kPi / 4.0f) * (b / a);
-    } else if (b != 0.0f) {
-        r = b;
-        phi = kPi / 2.0f - (kPi / 4.0f) * (a / b);
-    }
-    const float x = r * std::cos(phi), y = r * std::sin(phi);
-    return {x, y, std::sqrt(std::max(0.0f, 1.0f - x * x - y * y))};
+    const float r = std::sqrt(xi0), phi = 2.0f * kPi * xi1;
+    return {r * std::cos(phi), r * std::sin(phi), std::sqrt(std::max(0.0f, 1.0f - xi0))};
 }
 
 BrdfSample sampleBrdf(const BrdfParameters& p, const glm::vec3& wo, float xi0, float xi1, float xi2) {

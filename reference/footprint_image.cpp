@@ -7,6 +7,13 @@
 
 namespace neumip::reference {
 
+glm::vec2 gaussianPair(const glm::dvec2& xi) {
+    const double u1 = 1.0 - xi.x;  // (0, 1]: log stays finite
+    const double u2 = xi.y;
+    const double r = std::sqrt(-2.0 * std::log(u1));
+    return {float(r * std::cos(2.0 * M_PI * u2)), float(r * std::sin(2.0 * M_PI * u2))};
+}
+
 void forEachRow(int rows, int threads, const std::function<void(int, RayCounter&)>& row,
                 const std::function<void(uint64_t)>& rowDone) {
     std::atomic<int> nextRow{0};
@@ -31,8 +38,7 @@ glm::dvec3 estimateFootprint(const PeriodicScene& scene, const MaterialSource& s
     glm::dvec3 sum(0.0);
     for (int k = 0; k < spp; ++k) {
         sampler.startSample(uint32_t(k));
-        const glm::dvec2 xi = sampler.next2D();
-        const glm::vec2 g = kind == SamplerKind::Sobol ? gaussianPairByQuantile(xi) : gaussianPair(xi);
+        const glm::vec2 g = gaussianPair(sampler.next2D());
         const glm::vec3 origin(float(u.x + sigmaPeriods * g.x), float(u.y + sigmaPeriods * g.y), 0.0f);
         sum += glm::dvec3(tracePath(scene, source, origin, -wo, light, bounces, sampler, counter));
     }

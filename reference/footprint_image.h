@@ -7,7 +7,6 @@
 #include <functional>
 
 #include "imaging/image.h"
-#include "reference/gaussian.h"
 #include "reference/transport.h"
 
 namespace neumip::reference {
@@ -30,13 +29,14 @@ Image renderFootprintImage(const PeriodicScene& scene, const MaterialSource& sou
                            const std::function<void(uint64_t)>& rowDone = {});
 
 // M at one footprint: the mean of `spp` paths whose origins are u + sigmaPeriods · g on z = 0,
-// g ~ N(0, 1)² (the sampler's first 2D point through reference/gaussian.h: the inverse CDF
-// per axis for the Sobol sampler, Box-Muller for the independent one), travelling along -wo, lit by
+// g ~ N(0, 1)² (the sampler's first 2D point through Box-Muller), travelling along -wo, lit by
 // `light`; the samples of the pixel whose key is `pixelKey`.
 glm::dvec3 estimateFootprint(const PeriodicScene& scene, const MaterialSource& source, const glm::dvec2& u,
                              double sigmaPeriods, const glm::vec3& wo, const PatchLight& light, int spp, int bounces,
                              SamplerKind sampler, uint64_t pixelKey, RayCounter& counter);
 
+// Standard normal pair by Box-Muller from a point of [0, 1)².
+glm::vec2 gaussianPair(const glm::dvec2& xi);
 inline glm::vec2 gaussianPair(Random& random) {
     const double a = random.uniformDouble();
     return gaussianPair(glm::dvec2(a, random.uniformDouble()));
