@@ -19,6 +19,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${BUILD:-build-train}
 THREADS=${THREADS:-1}
+# Training processes per material (neumip-train --workers): the same steps, computed on WORKERS cores.
+WORKERS=${WORKERS:-1}
 TRAIN="$BUILD/train/neumip-train"
 
 # The shipped configuration: 256² pyramid, 8 levels, 7 channels, 4 x HIDDEN networks, and the
@@ -36,7 +38,7 @@ HIDDEN=${HIDDEN:-32}
 # The offset network is 16 wide (docs/training.md, "Offset network width"): within 0.3 dB of 20
 # at levels 0-3 on wool_twisted and cliff, for 67 % of its multiply-adds.
 OFFSET_HIDDEN=${OFFSET_HIDDEN:-16}
-COMMON="--resolution 256 --base-radius 0.5 --levels 8 --seed 1 --threads $THREADS"
+COMMON="--resolution 256 --base-radius 0.5 --levels 8 --seed 1 --threads $THREADS --workers $WORKERS"
 COMMON+=" --iterations 1000000 --batch 16384 --lr 3e-3 --final-lr 3e-4"
 # The half vector as a third decoder input (docs/training.md, "Half vector, measured again").
 RECIPE=${RECIPE:---loss log --cosine-factored --pyramid-curriculum --level-decay 1 --decoder-inputs wi wo half}

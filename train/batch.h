@@ -85,9 +85,13 @@ private:
 };
 
 // The batch of step `step`: pair, level (LevelSampler), pixel, from a stream seeded by
-// (seed, step), so a resumed run draws what the uninterrupted one would have.
-inline void drawBatch(Batch& batch, const LevelTargets& t, uint64_t seed, int64_t step, const LevelSampler& levels) {
+// (seed, step), so a resumed run draws what the uninterrupted one would have. `first` > 0 fills
+// `batch` with the samples [first, first + batch.size()) of that draw: a worker's share
+// (WorkerGroup), so the workers together train on the batch one process would.
+inline void drawBatch(Batch& batch, const LevelTargets& t, uint64_t seed, int64_t step, const LevelSampler& levels,
+                      int64_t first = 0) {
     std::mt19937_64 rng(splitmix64(seed ^ splitmix64(uint64_t(step))));
+    rng.discard(2 * uint64_t(first));  // two numbers per sample
     const int P = t.pairCount(), R = t.resolution;
     const BatchWriter out = batch.writer();
     for (int64_t b = 0; b < batch.size(); ++b) {
@@ -100,8 +104,10 @@ inline void drawBatch(Batch& batch, const LevelTargets& t, uint64_t seed, int64_
 }
 
 // The same for a query dataset: a level (LevelSampler), then a sample of that level.
-inline void drawQueryBatch(Batch& batch, const LevelQueries& queries, uint64_t seed, int64_t step, const LevelSampler& levels) {
+inline void drawQueryBatch(Batch& batch, const LevelQueries& queries, uint64_t seed, int64_t step, const LevelSampler& levels,
+                           int64_t first = 0) {
     std::mt19937_64 rng(splitmix64(seed ^ splitmix64(uint64_t(step))));
+    rng.discard(uint64_t(first));  // one number per sample
     const BatchWriter out = batch.writer();
     for (int64_t b = 0; b < batch.size(); ++b) {
         const uint64_t x = rng();

@@ -82,6 +82,9 @@ int main(int argc, char** argv) {
                  "the decoder predicts M / cos(theta_i); cos(theta_i) is multiplied back");
     app.add_option("--seed", o.seed, "seed of the initialisation and of the query stream")->capture_default_str();
     app.add_option("--threads", o.threads, "threads (torch and OpenBLAS)")->capture_default_str()->check(CLI::Range(1, 64));
+    app.add_option("--workers", o.workers,
+                   "processes training data-parallel, each on its share of every batch with --threads threads (2 on a two-core machine)")
+        ->capture_default_str()->check(CLI::Range(1, 16));
     app.add_option("--blur-start", o.blurStart, "curriculum: offset texture blur sigma at step 0 (texels)")
         ->capture_default_str();
     app.add_option("--blur-end", o.blurEnd, "curriculum: blur sigma when the offset texture is frozen")

@@ -64,6 +64,9 @@ struct TrainOptions {
     double logKnee = 1.0;             // K of the log loss (above)
     uint64_t seed = 1;
     int threads = 1;
+    // Processes training data-parallel, each on its share of every batch, with `threads` each
+    // (WorkerGroup). The result is that of one process up to float rounding.
+    int workers = 1;
     // Curriculum (NEUMIP paper): the offset texture is seen through a periodic Gaussian blur whose
     // σ (level-0 texels) decays exponentially from blurStart to blurEnd over the first
     // curriculumFraction of the run; then the blur is baked in and the offset texture frozen.
@@ -96,6 +99,7 @@ struct TrainOptions {
     // Test hooks: act as if Ctrl-C came after this step / as if the loss were NaN at this step.
     int64_t interruptAtStep = -1;
     int64_t nonFiniteAtStep = -1;
+    int64_t loseWorkerAtStep = -1;  // the workers other than rank 0 exit at this step
 };
 
 }  // namespace neumip::train

@@ -24,6 +24,7 @@
 #include "train/progress.h"
 #include "train/target_blur.h"
 #include "train/threads.h"
+#include "train/workers.h"
 
 namespace neumip::train {
 namespace {
@@ -299,7 +300,6 @@ TrainResult train(const TrainOptions& optionsIn) {
     if (!o.resume) logRow(0, 0.0, NAN, result.initialPsnr);
 
     auto previousHandler = std::signal(SIGINT, onInterrupt);
-    Batch batch(o.batch);
     const LevelSampler levelSampler(L, o.levelDecay);
     int64_t step = state.step;
     double trainingSeconds = state.seconds;
@@ -327,17 +327,34 @@ TrainResult train(const TrainOptions& optionsIn) {
         lastCheckpoint = Clock::now();
     };
 
+    // Forked here, after everything the workers share is built: each holds the same model, Adam
+    // state and dataset (copy-on-write), and only gradients and each step's plan pass between them.
+    WorkerGroup workers(o.workers, parameters);
+    const bool leader = workers.rank() == 0;
+    auto batchShare = [&] { return Batch(workers.shareEnd(o.batch) - workers.shareBegin(o.batch)); };
+    Batch batch = batchShare();
+    int sharedBy = workers.size();
+
     result.stop = StopReason::Completed;
-    while (step < o.iterations) {
-        if (stopRequested || step == o.interruptAtStep) {
-            result.stop = StopReason::Interrupted;
-            break;
+    for (;;) {
+        StepPlan plan;
+        plan.step = step;
+        plan.progress = progressOf(o, step, trainingSeconds);
+        if (leader) {
+            plan.stop = true;
+            if (step >= o.iterations) result.stop = StopReason::Completed;
+            else if (stopRequested || step == o.interruptAtStep) result.stop = StopReason::Interrupted;
+            else if (o.maxMinutes > 0 && trainingSeconds >= o.maxMinutes * 60) result.stop = StopReason::TimeLimit;
+            else plan.stop = false;
         }
-        const double f = progressOf(o, step, trainingSeconds);
-        if (o.maxMinutes > 0 && trainingSeconds >= o.maxMinutes * 60) {
-            result.stop = StopReason::TimeLimit;
-            break;
+        plan = workers.sharePlan(plan);
+        if (plan.stop) break;
+        if (workers.size() != sharedBy) {  // a worker was lost: this process draws the whole batch now
+            say(fmt::format("neumip-train: {}; training goes on in one process", workers.lostMessage()));
+            batch = batchShare();
+            sharedBy = workers.size();
         }
+        const double f = plan.progress;
         const auto stepStart = Clock::now();
         if (o.model.offset && !model.offsetFrozen()) {
             if (f >= o.curriculumFraction) {
@@ -350,13 +367,17 @@ TrainResult train(const TrainOptions& optionsIn) {
         }
         setLearningRate(adam, learningRateAt(o, f), o.latentLearningRateScale);
         model.pyramidBlurSigma = o.pyramidCurriculum && f < o.curriculumFraction ? blurSigmaAt(o, f) : 0.0;
+        const int64_t first = workers.shareBegin(o.batch);
         if (targets.hasQueries())
-            drawQueryBatch(batch, targets.queries, o.seed, step, levelSampler);
+            drawQueryBatch(batch, targets.queries, o.seed, step, levelSampler, first);
         else
-            drawBatch(batch, targets.train, o.seed, step, levelSampler);
+            drawBatch(batch, targets.train, o.seed, step, levelSampler, first);
+        if (workers.rank() > 0 && step == o.loseWorkerAtStep) workers.exitWorker(1);
         model.zero_grad(true);  // undefined grads: no fill, and a frozen tensor gets no Adam step
         auto loss = trainingLoss(model.forward(batch.q, !usesSignedHead(o.loss)), batch.target, o.loss, o.logKnee);
-        const double value = step == o.nonFiniteAtStep ? double(NAN) : loss.item<double>();
+        loss.backward();
+        const double ownLoss = leader && step == o.nonFiniteAtStep ? double(NAN) : loss.item<double>();
+        const double value = workers.averageGradients(ownLoss);
         if (!std::isfinite(value)) {
             result.stop = StopReason::NonFinite;
             result.message = fmt::format(
@@ -368,11 +389,11 @@ TrainResult train(const TrainOptions& optionsIn) {
                     : std::string("No checkpoint was written yet; try a lower --lr."));
             break;
         }
-        loss.backward();
         adam.step();
-        // The average starts where the curriculum ends: before, the latents are seen blurred.
-        if (f >= o.curriculumFraction) average.update(parameters, step);
         ++step;
+        if (!leader) continue;
+        // The average starts where the curriculum ends: before, the latents are seen blurred.
+        if (f >= o.curriculumFraction) average.update(parameters, step - 1);
         lossSum += value;
         ++lossCount;
         lastLoss = value;
@@ -400,6 +421,11 @@ TrainResult train(const TrainOptions& optionsIn) {
         if (o.maxMinutes > 0) progress.etaSeconds = std::min(progress.etaSeconds, o.maxMinutes * 60 - trainingSeconds);
         printer.update(progress, last);
     }
+    const bool agree = workers.parametersAgree();
+    if (!leader) workers.exitWorker(0);
+    if (!agree)
+        throw std::runtime_error("the training workers' parameters differ at the end of the run (a bug: report it); "
+                                 "nothing was exported, the last checkpoint is " + o.checkpoint.string());
     printer.finish();
     std::signal(SIGINT, previousHandler);
     result.steps = step;
@@ -455,6 +481,9 @@ TrainResult train(const TrainOptions& optionsIn) {
     if (o.loss == Loss::Log && o.logKnee != 1.0) t["log_knee"] = o.logKnee;
     t["seed"] = o.seed;
     t["threads"] = o.threads;
+    t["workers"] = o.workers;
+    if (!workers.lostMessage().empty())
+        t["workers_lost"] = {{"message", workers.lostMessage()}, {"at_step", workers.lostAtStep()}};
     t["init_stddev"] = o.initStddev;
     t["latent_learning_rate_scale"] = o.latentLearningRateScale;
     t["pyramid_curriculum"] = o.pyramidCurriculum;
