@@ -13,12 +13,7 @@
 namespace neumip::train {
 namespace {
 
-std::filesystem::path scratch(const char* name) {
-    auto dir = std::filesystem::temp_directory_path() / "neumip-train-tests" / name;
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    return dir;
-}
+std::filesystem::path scratch(const char* name) { return test::scratchFolder(name); }
 
 double mean(const std::vector<double>& x) {
     double s = 0;
@@ -26,18 +21,7 @@ double mean(const std::vector<double>& x) {
     return s / double(x.size());
 }
 
-TrainOptions smokeOptions(const std::filesystem::path& dir) {
-    TrainOptions o;
-    o.dataset = test::writeSyntheticDataset(dir / "dataset");
-    o.out = dir / "synthetic.neumip";
-    o.model.levels = 4;
-    o.model.offsetLevels = 4;
-    o.iterations = 400;
-    o.batch = 4096;
-    o.quiet = true;
-    o.validationSamplesPerLevel = 2048;
-    return o;
-}
+TrainOptions smokeOptions(const std::filesystem::path& dir) { return test::shortRunOptions(dir); }
 
 TEST(TrainerSmoke, ValidationPsnrRises) {
     const auto dir = scratch("smoke");

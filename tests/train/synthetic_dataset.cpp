@@ -148,4 +148,24 @@ std::string trainError(const std::filesystem::path& dir, const std::function<voi
     return "";
 }
 
+std::filesystem::path scratchFolder(const char* name) {
+    auto dir = std::filesystem::temp_directory_path() / "neumip-train-tests" / name;
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    return dir;
+}
+
+train::TrainOptions shortRunOptions(const std::filesystem::path& dir) {
+    train::TrainOptions o;
+    o.dataset = writeSyntheticDataset(dir / "dataset");
+    o.out = dir / "synthetic.neumip";
+    o.model.levels = 4;
+    o.model.offsetLevels = 4;
+    o.iterations = 400;
+    o.batch = 4096;
+    o.quiet = true;
+    o.validationSamplesPerLevel = 2048;
+    return o;
+}
+
 }  // namespace neumip::test

@@ -54,4 +54,11 @@ namespace neumip::test {
 // and returns the error message, "" if none. A refused dataset must leave no material behind.
 std::string trainError(const std::filesystem::path& dir, const std::function<void(train::TrainOptions&)>& tweak = {});
 
+// An empty folder of that name under the temporary directory, for one test's files.
+std::filesystem::path scratchFolder(const char* name);
+
+// The short run of the trainer's smoke tests on the synthetic image dataset written into DIR:
+// 4 levels, 400 steps of 4096 queries, quiet, output DIR/synthetic.neumip.
+train::TrainOptions shortRunOptions(const std::filesystem::path& dir);
+
 }  // namespace neumip::test

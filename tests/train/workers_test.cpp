@@ -14,12 +14,7 @@
 namespace neumip::train {
 namespace {
 
-std::filesystem::path scratch(const char* name) {
-    auto dir = std::filesystem::temp_directory_path() / "neumip-train-tests" / name;
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    return dir;
-}
+std::filesystem::path scratch(const char* name) { return test::scratchFolder(name); }
 
 // Each rank sets its own gradients; both must end with the mean, bit for bit. The worker's
 // result comes back through parametersAgree: it copies its averaged gradients into its
@@ -63,15 +58,9 @@ TEST(WorkerGroup, ANonFiniteLossOnOneRankReachesEveryRank) {
 }
 
 TrainOptions workerOptions(const std::filesystem::path& dir) {
-    TrainOptions o;
-    o.dataset = test::writeSyntheticDataset(dir / "dataset");
+    TrainOptions o = test::shortRunOptions(dir);
     o.out = dir / "one.neumip";
-    o.model.levels = 4;
-    o.model.offsetLevels = 4;
     o.iterations = 150;  // the curriculum freezes the offset texture at step 50
-    o.batch = 4096;
-    o.quiet = true;
-    o.validationSamplesPerLevel = 2048;
     return o;
 }
 
