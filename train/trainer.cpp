@@ -331,9 +331,7 @@ TrainResult train(const TrainOptions& optionsIn) {
     // state and dataset (copy-on-write), and only gradients and each step's plan pass between them.
     WorkerGroup workers(o.workers, parameters);
     const bool leader = workers.rank() == 0;
-    auto batchShare = [&] { return Batch(workers.shareEnd(o.batch) - workers.shareBegin(o.batch)); };
-    Batch batch = batchShare();
-    int sharedBy = workers.size();
+    Batch batch(workers.shareEnd(o.batch) - workers.shareBegin(o.batch));
 
     result.stop = StopReason::Completed;
     for (;;) {
@@ -349,10 +347,11 @@ TrainResult train(const TrainOptions& optionsIn) {
         }
         plan = workers.sharePlan(plan);
         if (plan.stop) break;
-        if (workers.size() != sharedBy) {  // a worker was lost: this process draws the whole batch now
+        // This rank's share of the batch; it grows only when a worker was lost.
+        const int64_t first = workers.shareBegin(o.batch), share = workers.shareEnd(o.batch) - first;
+        if (batch.size() != share) {
             say(fmt::format("neumip-train: {}; training goes on in one process", workers.lostMessage()));
-            batch = batchShare();
-            sharedBy = workers.size();
+            batch = Batch(share);
         }
         const double f = plan.progress;
         const auto stepStart = Clock::now();
@@ -367,7 +366,6 @@ TrainResult train(const TrainOptions& optionsIn) {
         }
         setLearningRate(adam, learningRateAt(o, f), o.latentLearningRateScale);
         model.pyramidBlurSigma = o.pyramidCurriculum && f < o.curriculumFraction ? blurSigmaAt(o, f) : 0.0;
-        const int64_t first = workers.shareBegin(o.batch);
         if (targets.hasQueries())
             drawQueryBatch(batch, targets.queries, o.seed, step, levelSampler, first);
         else

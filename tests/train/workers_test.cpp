@@ -28,7 +28,7 @@ TEST(WorkerGroup, AveragesGradientsAndLossesAcrossProcesses) {
     const float r = float(group.rank() + 1);
     a.mutable_grad() = torch::tensor({1.0f, 2.0f, 3.0f, 4.0f, 5.0f}) * r;
     if (group.rank() == 1) b.mutable_grad() = torch::tensor({2.0f, 4.0f, 6.0f});  // rank 0's is undefined: zero
-    EXPECT_EQ(group.shareBegin(10) + (group.shareEnd(10) - group.shareBegin(10)), group.rank() == 0 ? 5 : 10);
+    EXPECT_EQ(group.shareEnd(10), group.rank() == 0 ? 5 : 10);
 
     const double loss = group.averageGradients(r);
     a.copy_(a.grad());
