@@ -10,6 +10,7 @@
 
 #include "render/timing.h"
 #include "train/batch.h"
+#include "train/fused_mlp.h"
 #include "train/model.h"
 #include "train/threads.h"
 
@@ -32,19 +33,38 @@ void runBenchmark(const TrainOptions& options, int steps, bool keepMemory) {
     t.rgb.resize(size_t(t.pairCount()) * m.levels * m.resolution * m.resolution * 3);
     for (float& v : t.rgb) v = unit(rng);
 
-    NeuMipModel model(m, options.seed, options.initStddev);
-    torch::optim::Adam adam(model.parameters(), torch::optim::AdamOptions(options.learningRate));
+    // Two copies of the model, the networks fused (train/fused_mlp.h) and as torch modules, run
+    // in alternating blocks of steps so that both see the same machine load.
+    struct Arm {
+        const char* networks;
+        NeuMipModel model;
+        torch::optim::Adam adam;
+        Arm(const char* networks, ModelOptions m, const TrainOptions& o)
+            : networks(networks), model(m, o.seed, o.initStddev),
+              adam(model.parameters(), torch::optim::AdamOptions(o.learningRate)) {}
+    };
+    ModelOptions fusedOptions = m, torchOptions = m;
+    fusedOptions.fusedMlp = true;
+    torchOptions.fusedMlp = false;
+    Arm arms[2] = {{"fused", fusedOptions, options}, {"torch", torchOptions, options}};
     Batch batch(options.batch);
     const LevelSampler levels(t.levels, options.levelDecay);  // the trainer's draw
-    auto phase = [&](const char* name, bool curriculum) {
-        model.offsetBlurSigma = curriculum ? 4.0 : 0.0;
-        model.pyramidBlurSigma = curriculum && options.pyramidCurriculum ? 4.0 : 0.0;
-        if (!curriculum) model.setOffsetFrozen(true);
-        // Per step: total, and its parts (draw the batch, forward + loss, backward, Adam).
+    // Per step of each arm: total, and its parts (draw the batch, forward + loss, backward, Adam).
+    struct Times {
         std::vector<double> ms, draw, fwd, bwd, opt;
+    };
+    auto phase = [&](const char* name, bool curriculum) {
+        Times times[2];
         using Clock = std::chrono::steady_clock;
         auto since = [](Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); };
-        for (int k = 0; k < steps + 2; ++k) {
+        constexpr int kBlock = 5;
+        for (int k = 0; k < steps + 2 * kBlock; ++k) {
+            Arm& arm = arms[(k / kBlock) % 2];
+            Times& tm = times[(k / kBlock) % 2];
+            NeuMipModel& model = arm.model;
+            model.offsetBlurSigma = curriculum ? 4.0 : 0.0;
+            model.pyramidBlurSigma = curriculum && options.pyramidCurriculum ? 4.0 : 0.0;
+            if (!curriculum) model.setOffsetFrozen(true);
             const auto start = Clock::now();
             drawBatch(batch, t, options.seed, k, levels);
             const double tDraw = since(start);
@@ -55,27 +75,60 @@ void runBenchmark(const TrainOptions& options, int steps, bool keepMemory) {
             const double tFwd = since(start);
             loss.backward();
             const double tBwd = since(start);
-            adam.step();
+            arm.adam.step();
             const double dt = since(start);
-            if (k >= 2) {  // the first steps allocate Adam's state
-                ms.push_back(dt);
-                draw.push_back(tDraw);
-                fwd.push_back(tFwd - tDraw);
-                bwd.push_back(tBwd - tFwd);
-                opt.push_back(dt - tBwd);
+            if (k >= 2 * kBlock) {  // the first block of each arm allocates Adam's state
+                tm.ms.push_back(dt);
+                tm.draw.push_back(tDraw);
+                tm.fwd.push_back(tFwd - tDraw);
+                tm.bwd.push_back(tBwd - tFwd);
+                tm.opt.push_back(dt - tBwd);
             }
         }
-        const double m = median(ms);
-        std::printf("%-28s batch %d, %d threads: median %.1f ms/step (min %.1f) = %.0f k samples/s; parts: draw %.1f, "
-                    "forward %.1f, backward %.1f, adam %.1f ms\n",
-                    name, options.batch, options.threads, m, *std::min_element(ms.begin(), ms.end()),
-                    options.batch / m, median(draw), median(fwd), median(bwd), median(opt));
+        for (int a = 0; a < 2; ++a) {
+            const Times& tm = times[a];
+            if (tm.ms.empty()) continue;
+            const double ms = median(tm.ms);
+            std::printf("%-28s %-5s batch %d, %d threads: median %.1f ms/step (min %.1f) = %.0f k samples/s; parts: "
+                        "draw %.1f, forward %.1f, backward %.1f, adam %.1f ms\n",
+                        name, arms[a].networks, options.batch, options.threads, ms,
+                        *std::min_element(tm.ms.begin(), tm.ms.end()), options.batch / ms, median(tm.draw),
+                        median(tm.fwd), median(tm.bwd), median(tm.opt));
+        }
+        std::printf("%-28s fused / torch step time: %.2f\n", name, median(times[0].ms) / median(times[1].ms));
         std::fflush(stdout);
     };
     std::printf("model: R %d, L %d, c %d, offset %s (c_off %d, %d x %d), decoder %d x %d\n", m.resolution, m.levels,
                 m.channels, m.offset ? "on" : "off", m.offsetChannels, m.offsetDepth(), m.offsetWidth(), m.layers, m.hidden);
     if (m.offset) phase("curriculum (offset blur on)", true);
     phase(m.offset ? "after curriculum" : "no offset", false);
+
+    // The decoder alone, forward and backward at the batch size: the fused operation against
+    // torch's modules, alternating.
+    {
+        torch::manual_seed(1);
+        const int inputs = m.decoderLayout.inputs(m.channels);
+        torch::nn::Sequential net;
+        std::vector<torch::Tensor> weights, biases;
+        for (int k = 0, width = inputs; k < m.layers; ++k, width = m.hidden) {
+            torch::nn::Linear l(width, k + 1 == m.layers ? 6 : m.hidden);
+            net->push_back(l);
+            if (k + 1 < m.layers) net->push_back(torch::nn::ReLU());
+            weights.push_back(l->weight);
+            biases.push_back(l->bias);
+        }
+        auto x = torch::randn({options.batch, inputs}).requires_grad_(true);
+        std::vector<double> fused, plain;
+        for (int k = 0; k < steps + 2; ++k)
+            for (bool f : {true, false}) {
+                const auto start = std::chrono::steady_clock::now();
+                (f ? fusedMlp(x, weights, biases) : net->forward(x)).sum().backward();
+                const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+                if (k >= 2) (f ? fused : plain).push_back(ms);
+            }
+        std::printf("decoder %d -> %d x %d -> 6, batch %d, fwd+bwd: fused %.2f ms, torch %.2f ms (medians)\n", inputs,
+                    m.layers, m.hidden, options.batch, median(fused), median(plain));
+    }
 
     // The curriculum's periodic blur of one level-0 texture, forward and backward: the banded
     // product against the dense circulant, alternating, at the σ the curriculum passes through.

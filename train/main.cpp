@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
     CLI::App app{"Trains a NeuMIP neural material (latent pyramid, neural offset, decoder) on a dataset written "
                  "by `neumip-reference dataset`, and writes it as a NAME.neumip folder."};
     std::string dataset, out, loss = "l1";
-    bool noOffset = false, bench = false, benchPlainMalloc = false;
+    bool noOffset = false, bench = false, benchPlainMalloc = false, torchMlp = false;
     int benchSteps = 10;
     std::optional<int> resolution;
     std::optional<float> baseRadius;
@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
     app.add_option("--levels", o.model.levels, "pyramid levels L")->capture_default_str()->check(CLI::Range(1, 16));
     app.add_option("--channels", o.model.channels, "latent channels c")->capture_default_str()->check(CLI::Range(1, 64));
     app.add_flag("--no-offset", noOffset, "no neural offset module (the baseline neural MBTF)");
+    app.add_flag("--torch-mlp", torchMlp,
+                 "run the networks as torch's Linear and ReLU modules instead of the fused operation (same function, slower)");
     app.add_option("--offset-channels", o.model.offsetChannels, "offset texture channels")
         ->capture_default_str()->check(CLI::Range(1, 64));
     app.add_option("--offset-levels", o.model.offsetLevels, "offset texture levels (clamped to L)")
@@ -106,6 +108,7 @@ int main(int argc, char** argv) {
     CLI11_PARSE(app, argc, argv);
 
     o.model.offset = !noOffset;
+    o.model.fusedMlp = !torchMlp;
     o.loss = loss == "l1" ? Loss::L1 : loss == "log" ? Loss::Log : loss == "relmse" ? Loss::RelMse : Loss::MseL1;
     if (o.logKnee != 1.0 && o.loss != Loss::Log) {
         std::fprintf(stderr, "neumip-train: --log-knee shapes the log loss only (give --loss log)\n");

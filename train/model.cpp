@@ -1,5 +1,6 @@
 #include "train/model.h"
 #include "train/texture_lookup.h"
+#include "train/fused_mlp.h"
 
 #include <algorithm>
 #include <cmath>
@@ -28,6 +29,16 @@ std::vector<torch::nn::Linear> linears(torch::nn::Sequential& net) {
     for (auto& m : net->children())
         if (auto l = std::dynamic_pointer_cast<torch::nn::LinearImpl>(m)) out.emplace_back(l);
     return out;
+}
+
+torch::Tensor runMlp(torch::nn::Sequential& net, const torch::Tensor& x, bool fused) {
+    if (!fused) return net->forward(x);
+    std::vector<torch::Tensor> weights, biases;
+    for (auto& l : linears(net)) {
+        weights.push_back(l->weight);
+        biases.push_back(l->bias);
+    }
+    return fusedMlp(x, weights, biases);
 }
 
 Mlp exportMlp(torch::nn::Sequential& net) {
@@ -201,6 +212,10 @@ NeuMipModel::NeuMipModel(const ModelOptions& options, uint64_t seed, double init
 
 std::vector<torch::Tensor> NeuMipModel::offsetLevels() {
     if (!storedOffsetLevels_.empty()) return storedOffsetLevels_;
+    // A frozen T_off is not trained: its box-filtered levels are derived once, and again only
+    // when the texture is written (a resume, an import: its version counter moves).
+    if (frozen_ && !frozenOffsetLevels_.empty() && frozenOffsetVersion_ == offsetTexture_._version())
+        return frozenOffsetLevels_;
     std::vector<torch::Tensor> out;
     const int R = options_.resolution;
     const int64_t c = options_.offsetChannels;
@@ -212,6 +227,10 @@ std::vector<torch::Tensor> NeuMipModel::offsetLevels() {
         auto img = out.back().view({1, n, n, c}).permute({0, 3, 1, 2});
         auto down = torch::avg_pool2d(img, 2);
         out.push_back(down.permute({0, 2, 3, 1}).reshape({int64_t(n / 2) * (n / 2), c}));
+    }
+    if (frozen_) {
+        frozenOffsetLevels_ = out;
+        frozenOffsetVersion_ = offsetTexture_._version();
     }
     return out;
 }
@@ -278,6 +297,7 @@ void NeuMipModel::freezeOffsetTexture() {
 
 void NeuMipModel::setOffsetFrozen(bool frozen) {
     frozen_ = frozen;
+    frozenOffsetLevels_.clear();
     if (!options_.offset) return;
     offsetTexture_.set_requires_grad(!frozen);
     // Adam updates every tensor with a grad, even a zero one (momentum): drop it.
@@ -293,7 +313,7 @@ torch::Tensor NeuMipModel::forward(const QueryBatch& q, bool nonNegative) {
         const std::vector<torch::Tensor> offsetTexture = offsetLevels();
         for (int step = 0; step < options_.offsetSteps; ++step) {
             auto tOff = trilinearLookup(offsetTexture, uv, offLevel);
-            auto r = offsetNetwork_->forward(torch::cat({tOff, woxy}, 1));
+            auto r = runMlp(offsetNetwork_, torch::cat({tOff, woxy}, 1), options_.fusedMlp);
             uv = (q.uv + r * woxy / cosine).contiguous();
         }
     }
@@ -313,7 +333,7 @@ torch::Tensor NeuMipModel::forward(const QueryBatch& q, bool nonNegative) {
     if (options_.directionScale != 1.0)
         for (auto& input : inputs) input = input * options_.directionScale;
     inputs.push_back(v);
-    auto rgb = yuvExpShadow(decoder_->forward(torch::cat(inputs, 1)), nonNegative);
+    auto rgb = yuvExpShadow(runMlp(decoder_, torch::cat(inputs, 1), options_.fusedMlp), nonNegative);
     return options_.decoderLayout.cosineFactored ? rgb * q.wi.slice(1, 2, 3) : rgb;
 }
 

@@ -70,6 +70,8 @@ private:
     torch::nn::Sequential offsetNetwork_{nullptr}, decoder_{nullptr};
     bool frozen_ = false;
     std::vector<torch::Tensor> storedOffsetLevels_;  // set by loadFrom
+    std::vector<torch::Tensor> frozenOffsetLevels_;  // offsetLevels() of the frozen T_off at frozenOffsetVersion_
+    uint32_t frozenOffsetVersion_ = 0;
 };
 
 // Periodic Gaussian blur of a texel-major [N * N, c] texture (σ in texels), differentiable.

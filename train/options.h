@@ -45,6 +45,9 @@ struct ModelOptions {
     // shadow edge at a grazing light) as fast as the latents' features.
     double directionScale = 1.0;
     DecoderLayout decoderLayout;  // the decoder's direction inputs and whether cos θi is factored out
+    // The networks run as one hand-written operation (train/fused_mlp.h); false: torch's Linear and
+    // ReLU modules, the same function in another summation order (the bench's comparison).
+    bool fusedMlp = true;
 };
 
 struct TrainOptions {

@@ -493,6 +493,7 @@ TrainResult train(const TrainOptions& optionsIn) {
                                   {"last_step_measure", "the validation PSNR of the last step's float parameters, "
                                                         "before the average replaced them"}};
     if (o.model.directionScale != 1.0) t["direction_scale"] = o.model.directionScale;
+    t["networks"] = o.model.fusedMlp ? "fused" : "torch";
     if (!o.initFeatures.empty())
         t["init_features"] = {{"file", o.initFeatures.string()}, {"scale", o.initFeatureScale}};
     if (o.model.offset)

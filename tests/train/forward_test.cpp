@@ -179,5 +179,23 @@ TEST(TrainerForward, DirectionScaleIsFoldedIntoTheExportedDecoder) {
             << "weight " << k;
 }
 
+// A frozen T_off's levels are derived once, and derived again when the texture is written.
+TEST(TrainerForward, FrozenOffsetLevelsFollowWritesToTheTexture) {
+    ModelOptions options;
+    options.resolution = 8;
+    options.levels = 3;
+    NeuMipModel model(options);
+    model.setOffsetFrozen(true);
+    const auto before = model.offsetLevels();
+    EXPECT_TRUE(model.offsetLevels()[2].equal(before[2]));
+    {
+        torch::NoGradGuard guard;
+        model.offsetTexture().copy_(torch::ones_like(model.offsetTexture()) * 2.0);
+    }
+    const auto after = model.offsetLevels();
+    ASSERT_EQ(after.size(), 3u);
+    for (const auto& level : after) EXPECT_TRUE(level.allclose(torch::full_like(level, 2.0))) << level.sizes();
+}
+
 }  // namespace
 }  // namespace neumip::train
