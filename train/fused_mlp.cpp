@@ -163,8 +163,11 @@ public:
     static variable_list forward(AutogradContext* ctx, const torch::Tensor& x, at::TensorList parameters) {
         const size_t layers = parameters.size() / 2;
         const int64_t B = x.size(0);
-        // activations[k]: layer k's input, padded; activations[0] is x.
-        std::vector<torch::Tensor> activations{paddedColumns(x.detach(), padded(x.size(1)))};
+        // activations[k]: layer k's input, padded; activations[0] is x, copied also where it needs no
+        // padding, so that a later write to x cannot change the backward pass.
+        torch::Tensor input = paddedColumns(x.detach(), padded(x.size(1)));
+        if (input.data_ptr() == x.data_ptr()) input = input.clone();
+        std::vector<torch::Tensor> activations{input};
         for (size_t k = 0; k < layers; ++k) {
             const torch::Tensor& a = activations.back();
             const int K = int(a.size(1)), n = padded(parameters[2 * k].size(0));

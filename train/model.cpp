@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include <fmt/format.h>
+#include <torch/fft.h>
 
 #include "imaging/periodic_blur.h"
 
@@ -165,10 +166,29 @@ torch::Tensor blurRows(const torch::Tensor& x, int n, double sigma, bool banded)
     return BandedBlurFunction::apply(x, int64_t(n), sigma);
 }
 
+// The circulant K is diagonal in the Fourier basis: its eigenvalues are the DFT of its kernel,
+// real because the kernel is symmetric, and the 2-D blur K ⊗ K has their outer product. So the
+// blur is rfft2, a product by that real spectrum, irfft2: the same operator as the products
+// above at O(n² log n) whatever σ, differentiated by autograd through the two transforms.
+torch::Tensor fftBlur(const torch::Tensor& texture, int n, double sigma) {
+    const int64_t c = texture.size(1);
+    const std::vector<double> w = periodicGaussianKernel(sigma, n);
+    auto kernel = torch::empty({n}, torch::kDouble);
+    std::copy(w.begin(), w.end(), kernel.data_ptr<double>());
+    const auto columns = torch::real(torch::fft::rfft(kernel)).to(torch::kFloat);  // [n / 2 + 1]
+    const auto rows = torch::real(torch::fft::fft(kernel)).to(torch::kFloat);      // [n]
+    const auto spectrum = rows.unsqueeze(1) * columns.unsqueeze(0);           // [n, n / 2 + 1]
+    auto planes = texture.view({n, n, c}).permute({2, 0, 1});                // [c, rows, columns]
+    auto blurred = torch::fft::irfft2(torch::fft::rfft2(planes) * spectrum, std::vector<int64_t>{n, n});
+    return blurred.permute({1, 2, 0}).reshape({int64_t(n) * n, c});
+}
+
 }  // namespace
 
-torch::Tensor periodicBlur(const torch::Tensor& texture, int size, double sigma, bool banded) {
+torch::Tensor periodicBlur(const torch::Tensor& texture, int size, double sigma, BlurMethod method) {
     if (sigma <= 0.0) return texture;
+    if (method == BlurMethod::Fft) return fftBlur(texture, size, sigma);
+    const bool banded = method == BlurMethod::Banded;
     const int64_t c = texture.size(1);
     // Rows (v) first: [N_j, N_i * c]; then columns (u) with the axes swapped.
     auto t = blurRows(texture.view({size, size * c}), size, sigma, banded);
@@ -219,7 +239,7 @@ std::vector<torch::Tensor> NeuMipModel::offsetLevels() {
     std::vector<torch::Tensor> out;
     const int R = options_.resolution;
     const int64_t c = options_.offsetChannels;
-    auto t = frozen_ ? offsetTexture_ : periodicBlur(offsetTexture_, R, offsetBlurSigma);
+    auto t = frozen_ ? offsetTexture_ : periodicBlur(offsetTexture_, R, offsetBlurSigma, BlurMethod::Fft);
     out.push_back(t);
     for (int s = 1; s < options_.offsetLevels; ++s) {
         const int n = R >> (s - 1);
@@ -290,7 +310,7 @@ void NeuMipModel::freezeOffsetTexture() {
     if (!options_.offset || frozen_) return;
     {
         torch::NoGradGuard guard;
-        offsetTexture_.copy_(periodicBlur(offsetTexture_, options_.resolution, offsetBlurSigma));
+        offsetTexture_.copy_(periodicBlur(offsetTexture_, options_.resolution, offsetBlurSigma, BlurMethod::Fft));
     }
     setOffsetFrozen(true);
 }
@@ -321,7 +341,7 @@ torch::Tensor NeuMipModel::forward(const QueryBatch& q, bool nonNegative) {
     if (pyramidBlurSigma > 0.0)
         for (int s = 0; s < options_.levels; ++s) {
             const double sigma = std::ldexp(pyramidBlurSigma, -s);
-            if (sigma >= 1.0 / 3.0) levels[s] = periodicBlur(pyramid_[s], options_.resolution >> s, sigma);
+            if (sigma >= 1.0 / 3.0) levels[s] = periodicBlur(pyramid_[s], options_.resolution >> s, sigma, BlurMethod::Fft);
         }
     auto v = trilinearLookup(levels, uv, q.level);
     std::vector<torch::Tensor> inputs;

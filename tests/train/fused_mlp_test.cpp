@@ -106,7 +106,7 @@ TEST(FusedMlp, ModelForwardAndGradientsEqualTheTorchModules) {
     options.decoderLayout.cosineFactored = true;
     ModelOptions torchOptions = options;
     torchOptions.fusedMlp = false;
-    NeuMipModel fused(options, 5), plain(torchOptions, 5);
+    NeuMipModel fused(options, 5), plain(torchOptions, 5), plainReversed(torchOptions, 5);
     torch::manual_seed(9);
     const int64_t B = 517;
     auto direction = [&] {
@@ -114,17 +114,27 @@ TEST(FusedMlp, ModelForwardAndGradientsEqualTheTorchModules) {
         return torch::cat({xy, torch::sqrt(1 - (xy * xy).sum(1, true))}, 1);
     };
     QueryBatch q{torch::rand({B, 2}) * 3, torch::rand({B}) * 2, direction(), direction()};
+    QueryBatch reversed{q.uv.flip(0), q.level.flip(0), q.wi.flip(0), q.wo.flip(0)};
     auto yFused = fused.forward(q), yPlain = plain.forward(q);
     expectClose(yFused, yPlain.detach(), "model output");
     yFused.sum().backward();
     yPlain.sum().backward();
-    const auto pf = fused.named_parameters(), pp = plain.named_parameters();
+    plainReversed.forward(reversed).sum().backward();
+    const auto pf = fused.named_parameters(), pp = plain.named_parameters(), pr = plainReversed.named_parameters();
     ASSERT_EQ(pf.size(), pp.size());
     for (const auto& item : pf) {
         const torch::Tensor& g = item.value().grad();
         const torch::Tensor& h = pp[item.key()].grad();
         ASSERT_EQ(g.defined(), h.defined()) << item.key();
-        if (g.defined()) expectClose(g, h, item.key());
+        if (!g.defined()) continue;
+        // A gradient summed over the batch can cancel (the offset head's bias: terms of both signs
+        // whose sum is ~1e-2), and then its rounding is a fraction of the terms, not of the sum.
+        // Torch's own modules on the batch in reverse order measure that rounding: the fused
+        // operation, a third summation order, may differ from torch by 4x what torch differs
+        // from itself. A wrong or missing term is off by the size of the gradient, not its rounding.
+        const double reorder = (h - pr[item.key()].grad()).abs().max().item<double>();
+        const double scale = std::max(1e-3, h.abs().max().item<double>());
+        EXPECT_LE((g - h).abs().max().item<double>(), std::max(1e-5 * scale, 4 * reorder)) << item.key();
     }
 }
 

@@ -57,22 +57,41 @@ TEST(TargetBlur, BandedBlurEqualsPeriodicGaussianBlur) {
     }
 }
 
+// The curriculum's blur in the frequency domain: the same operator, so the same numbers, for
+// kernels from a third of a texel (the narrowest the pyramid curriculum applies) to wider than
+// the period, on every size of a 256² pyramid's levels.
+TEST(TargetBlur, FftBlurEqualsPeriodicGaussianBlur) {
+    for (int n : {256, 64, 8, 2}) {
+        const Image image = randomImage(n, 2, 7);
+        auto t = torch::from_blob(const_cast<float*>(image.pixels.data()), {int64_t(n) * n, 2});
+        for (double sigma : {0.34, 0.866, 2.5, 8.0, 40.0}) {
+            auto blurred = periodicBlur(t, n, sigma, BlurMethod::Fft).contiguous();
+            Image fft(n, n, 2);
+            std::copy(blurred.data_ptr<float>(), blurred.data_ptr<float>() + blurred.numel(), fft.pixels.begin());
+            // Float transforms round each of their log2(n²) <= 16 butterfly stages by an ulp of
+            // the running sums (values <= 2): well under the 1e-5 of the products above.
+            EXPECT_LT(largestDifference(periodicGaussianBlur(image, sigma), fft), 1e-5) << "n " << n << ", sigma " << sigma;
+        }
+    }
+}
+
 // The blur is differentiated through (the latents' curriculum): with a symmetric kernel its
 // adjoint is itself, so the gradient of <blur(x), g> with respect to x is blur(g).
-TEST(TargetBlur, BandedBlurGradientIsTheBlurOfTheIncomingGradient) {
+TEST(TargetBlur, BlurGradientIsTheBlurOfTheIncomingGradient) {
     const int n = 256, c = 3;
     const Image g = randomImage(n, c, 6);
-    for (double sigma : {1.0, 8.0}) {
-        auto x = torch::rand({n * n, c}).requires_grad_(true);
-        auto gt = torch::from_blob(const_cast<float*>(g.pixels.data()), {n * n, c});
-        (periodicBlur(x, n, sigma) * gt).sum().backward();
-        const Image expected = periodicGaussianBlur(g, sigma);
-        auto grad = x.grad().contiguous();
-        double worst = 0;
-        for (int64_t k = 0; k < grad.numel(); ++k)
-            worst = std::max(worst, double(std::abs(grad.data_ptr<float>()[k] - expected.pixels[size_t(k)])));
-        EXPECT_LT(worst, 1e-5) << "sigma " << sigma;  // the tolerance of the test above
-    }
+    for (BlurMethod method : {BlurMethod::Banded, BlurMethod::Fft})
+        for (double sigma : {1.0, 8.0}) {
+            auto x = torch::rand({n * n, c}).requires_grad_(true);
+            auto gt = torch::from_blob(const_cast<float*>(g.pixels.data()), {n * n, c});
+            (periodicBlur(x, n, sigma, method) * gt).sum().backward();
+            const Image expected = periodicGaussianBlur(g, sigma);
+            auto grad = x.grad().contiguous();
+            double worst = 0;
+            for (int64_t k = 0; k < grad.numel(); ++k)
+                worst = std::max(worst, double(std::abs(grad.data_ptr<float>()[k] - expected.pixels[size_t(k)])));
+            EXPECT_LT(worst, 1e-5) << "sigma " << sigma << (method == BlurMethod::Fft ? ", fft" : ", banded");
+        }
 }
 
 }  // namespace
