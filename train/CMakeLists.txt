@@ -2,7 +2,7 @@
 find_package(Torch REQUIRED)
 
 add_library(neumip_train STATIC
-  dataset.cpp progress.cpp threads.cpp texture_lookup.cpp fused_mlp.cpp model.cpp target_blur.cpp checkpoint.cpp loss.cpp trainer.cpp
+  dataset.cpp progress.cpp threads.cpp texture_lookup.cpp fused_mlp.cpp latent_blur.cpp model.cpp target_blur.cpp checkpoint.cpp loss.cpp trainer.cpp
   bench.cpp parameter_average.cpp workers.cpp)
 target_include_directories(neumip_train PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(neumip_train PUBLIC neumip_material neumip_imaging ${TORCH_LIBRARIES} fmt::fmt

@@ -130,22 +130,22 @@ void runBenchmark(const TrainOptions& options, int steps, bool keepMemory) {
                     m.layers, m.hidden, options.batch, median(fused), median(plain));
     }
 
-    // The curriculum's periodic blur of one level-0 texture, forward and backward: in the frequency
-    // domain (the model's), the banded product and the dense circulant, alternating, at the σ the
+    // The curriculum's periodic blur of one level-0 texture, forward and backward, its four
+    // computations alternating (train/latent_blur.h; the model's is direct), at the σ the
     // curriculum passes through.
     for (double sigma : {8.0, 4.0, 2.0, 1.0}) {
         auto texture = torch::randn({int64_t(m.resolution) * m.resolution, m.channels}).requires_grad_(true);
-        const BlurMethod methods[3] = {BlurMethod::Fft, BlurMethod::Banded, BlurMethod::Dense};
-        std::vector<double> ms[3];
+        const BlurMethod methods[4] = {BlurMethod::Direct, BlurMethod::Banded, BlurMethod::Fft, BlurMethod::Dense};
+        std::vector<double> ms[4];
         for (int k = 0; k < steps + 2; ++k)
-            for (int b = 0; b < 3; ++b) {
+            for (int b = 0; b < 4; ++b) {
                 const auto start = std::chrono::steady_clock::now();
                 periodicBlur(texture, m.resolution, sigma, methods[b]).sum().backward();
                 const double t = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
                 if (k >= 2) ms[b].push_back(t);
             }
-        std::printf("blur %dx%dx%d, sigma %-4g fwd+bwd: fft %.2f ms, banded %.2f ms, dense %.2f ms (medians)\n",
-                    m.resolution, m.resolution, m.channels, sigma, median(ms[0]), median(ms[1]), median(ms[2]));
+        std::printf("blur %dx%dx%d, sigma %-4g fwd+bwd: direct %.2f ms, banded %.2f ms, fft %.2f ms, dense %.2f ms (medians)\n",
+                    m.resolution, m.resolution, m.channels, sigma, median(ms[0]), median(ms[1]), median(ms[2]), median(ms[3]));
     }
 
     // Drawing a batch from a query dataset of the shipped size (128 buffers per level): random

@@ -6,7 +6,6 @@
 #include <cmath>
 
 #include <fmt/format.h>
-#include <torch/fft.h>
 
 #include "imaging/periodic_blur.h"
 
@@ -100,102 +99,13 @@ void importTexture(torch::Tensor& t, const Texture& in, const char* what) {
     t.copy_(torch::from_blob(const_cast<float*>(in.texels.data()), {t.size(0), t.size(1)}));
 }
 
-// Circulant matrix of the periodic Gaussian on n texels (imaging/periodic_blur.h's kernel).
-torch::Tensor circulantGaussian(int n, double sigma) {
-    const std::vector<double> w = periodicGaussianKernel(sigma, n);
-    auto k = torch::empty({n, n});
-    auto a = k.accessor<float, 2>();
-    for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j) a[i][j] = float(w[((j - i) % n + n) % n]);
-    return k;
-}
-
 // x, y of normalize(ωi + ωo) (model/guards.h's halfVector; ωi, ωo above the surface never cancel).
 torch::Tensor halfVectorXy(const torch::Tensor& wi, const torch::Tensor& wo) {
     auto h = wi + wo;
     return (h / torch::clamp_min(h.norm(2, 1, true), 1e-8)).slice(1, 0, 2);
 }
 
-// K x for the circulant Gaussian K on n rows of x [n, m]. The kernel is truncated at 4σ, so K has
-// only 2h + 1 non-zero diagonals (h = ceil(4σ)): each block of B output rows reads B + 2h rows of
-// x padded periodically by h, and every block multiplies the same B x (B + 2h) band. The same
-// taps as the dense product, a fraction (B + 2h) / n of its multiply-adds (the curriculum blurs
-// the 256² textures with σ from 8 down to 1 texels: 0.38 to 0.16).
-struct BandedBlur {
-    static constexpr int B = 32;
-    int n, h;
-    torch::Tensor band;  // [B, B + 2h]
-
-    static bool applies(int n, double sigma) { return n % B == 0 && B + 2 * int(std::ceil(4.0 * sigma)) < n; }
-    BandedBlur(int n, double sigma) : n(n), h(int(std::ceil(4.0 * sigma))), band(torch::zeros({B, B + 2 * h})) {
-        const std::vector<double> w = periodicGaussianKernel(sigma, n);
-        auto a = band.accessor<float, 2>();
-        // Output row i of a block reads padded rows i .. i + 2h, i.e. offsets -h .. h.
-        for (int i = 0; i < B; ++i)
-            for (int d = -h; d <= h; ++d) a[i][i + h + d] = float(w[(d + n) % n]);
-    }
-    torch::Tensor operator()(const torch::Tensor& x) const {
-        torch::NoGradGuard guard;
-        const auto padded = torch::cat({x.slice(0, n - h, n), x, x.slice(0, 0, h)});
-        auto out = torch::empty_like(x, torch::MemoryFormat::Contiguous);
-        for (int r = 0; r < n; r += B) {
-            auto rows = out.slice(0, r, r + B);  // contiguous: whole rows of a row-major tensor
-            torch::mm_out(rows, band, padded.slice(0, r, r + B + 2 * h));
-        }
-        return out;
-    }
-};
-
-// The Gaussian is symmetric, so K is: the gradient of K x is K times the incoming gradient.
-// One hand-written backward instead of autograd's through every block's slice.
-struct BandedBlurFunction : torch::autograd::Function<BandedBlurFunction> {
-    static torch::Tensor forward(torch::autograd::AutogradContext* ctx, const torch::Tensor& x, int64_t n, double sigma) {
-        ctx->saved_data["n"] = n;
-        ctx->saved_data["sigma"] = sigma;
-        return BandedBlur(int(n), sigma)(x.contiguous());
-    }
-    static torch::autograd::variable_list backward(torch::autograd::AutogradContext* ctx,
-                                                   torch::autograd::variable_list grad) {
-        const BandedBlur blur(int(ctx->saved_data["n"].toInt()), ctx->saved_data["sigma"].toDouble());
-        return {blur(grad[0].contiguous()), torch::Tensor(), torch::Tensor()};
-    }
-};
-
-torch::Tensor blurRows(const torch::Tensor& x, int n, double sigma, bool banded) {
-    if (!banded || !BandedBlur::applies(n, sigma)) return torch::matmul(circulantGaussian(n, sigma), x);
-    return BandedBlurFunction::apply(x, int64_t(n), sigma);
-}
-
-// The circulant K is diagonal in the Fourier basis: its eigenvalues are the DFT of its kernel,
-// real because the kernel is symmetric, and the 2-D blur K ⊗ K has their outer product. So the
-// blur is rfft2, a product by that real spectrum, irfft2: the same operator as the products
-// above at O(n² log n) whatever σ, differentiated by autograd through the two transforms.
-torch::Tensor fftBlur(const torch::Tensor& texture, int n, double sigma) {
-    const int64_t c = texture.size(1);
-    const std::vector<double> w = periodicGaussianKernel(sigma, n);
-    auto kernel = torch::empty({n}, torch::kDouble);
-    std::copy(w.begin(), w.end(), kernel.data_ptr<double>());
-    const auto columns = torch::real(torch::fft::rfft(kernel)).to(torch::kFloat);  // [n / 2 + 1]
-    const auto rows = torch::real(torch::fft::fft(kernel)).to(torch::kFloat);      // [n]
-    const auto spectrum = rows.unsqueeze(1) * columns.unsqueeze(0);           // [n, n / 2 + 1]
-    auto planes = texture.view({n, n, c}).permute({2, 0, 1});                // [c, rows, columns]
-    auto blurred = torch::fft::irfft2(torch::fft::rfft2(planes) * spectrum, std::vector<int64_t>{n, n});
-    return blurred.permute({1, 2, 0}).reshape({int64_t(n) * n, c});
-}
-
 }  // namespace
-
-torch::Tensor periodicBlur(const torch::Tensor& texture, int size, double sigma, BlurMethod method) {
-    if (sigma <= 0.0) return texture;
-    if (method == BlurMethod::Fft) return fftBlur(texture, size, sigma);
-    const bool banded = method == BlurMethod::Banded;
-    const int64_t c = texture.size(1);
-    // Rows (v) first: [N_j, N_i * c]; then columns (u) with the axes swapped.
-    auto t = blurRows(texture.view({size, size * c}), size, sigma, banded);
-    t = t.view({size, size, c}).transpose(0, 1).reshape({size, size * c});
-    t = blurRows(t, size, sigma, banded);
-    return t.view({size, size, c}).transpose(0, 1).reshape({size * size, c});
-}
 
 torch::Tensor yuvExpShadow(const torch::Tensor& y, bool nonNegative) {
     static const torch::Tensor A = [] {
@@ -239,7 +149,7 @@ std::vector<torch::Tensor> NeuMipModel::offsetLevels() {
     std::vector<torch::Tensor> out;
     const int R = options_.resolution;
     const int64_t c = options_.offsetChannels;
-    auto t = frozen_ ? offsetTexture_ : periodicBlur(offsetTexture_, R, offsetBlurSigma, BlurMethod::Fft);
+    auto t = frozen_ ? offsetTexture_ : periodicBlur(offsetTexture_, R, offsetBlurSigma);
     out.push_back(t);
     for (int s = 1; s < options_.offsetLevels; ++s) {
         const int n = R >> (s - 1);
@@ -310,7 +220,7 @@ void NeuMipModel::freezeOffsetTexture() {
     if (!options_.offset || frozen_) return;
     {
         torch::NoGradGuard guard;
-        offsetTexture_.copy_(periodicBlur(offsetTexture_, options_.resolution, offsetBlurSigma, BlurMethod::Fft));
+        offsetTexture_.copy_(periodicBlur(offsetTexture_, options_.resolution, offsetBlurSigma));
     }
     setOffsetFrozen(true);
 }
@@ -341,7 +251,7 @@ torch::Tensor NeuMipModel::forward(const QueryBatch& q, bool nonNegative) {
     if (pyramidBlurSigma > 0.0)
         for (int s = 0; s < options_.levels; ++s) {
             const double sigma = std::ldexp(pyramidBlurSigma, -s);
-            if (sigma >= 1.0 / 3.0) levels[s] = periodicBlur(pyramid_[s], options_.resolution >> s, sigma, BlurMethod::Fft);
+            if (sigma >= 1.0 / 3.0) levels[s] = periodicBlur(pyramid_[s], options_.resolution >> s, sigma);
         }
     auto v = trilinearLookup(levels, uv, q.level);
     std::vector<torch::Tensor> inputs;

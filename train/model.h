@@ -5,6 +5,7 @@
 #include <torch/torch.h>
 
 #include "material/material.h"
+#include "train/latent_blur.h"
 #include "train/options.h"
 
 namespace neumip::train {
@@ -73,13 +74,6 @@ private:
     std::vector<torch::Tensor> frozenOffsetLevels_;  // offsetLevels() of the frozen T_off at frozenOffsetVersion_
     uint32_t frozenOffsetVersion_ = 0;
 };
-
-// Periodic Gaussian blur of a texel-major [N * N, c] texture (σ in texels), differentiable, as
-// one of three computations of the same operator: products by the circulant's band of non-zero
-// diagonals (dense where the band would not be narrower than the texture), by the dense
-// circulant (the bench's comparison), or in the frequency domain (the curriculum's).
-enum class BlurMethod { Banded, Dense, Fft };
-torch::Tensor periodicBlur(const torch::Tensor& texture, int size, double sigma, BlurMethod method = BlurMethod::Banded);
 
 // The yuv_exp_shadow head of NEUMIP.md §5 with the boundedExp guard of docs/conventions.md.
 torch::Tensor yuvExpShadow(const torch::Tensor& y, bool nonNegative = true);

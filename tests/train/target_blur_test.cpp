@@ -44,7 +44,7 @@ Image randomImage(int size, int channels, unsigned seed) {
     return image;
 }
 
-// At 256² the blur of a narrow kernel runs as blocks of a band matrix (train/model.cpp's
+// At 256² the blur of a narrow kernel runs as blocks of a band matrix (train/latent_blur.cpp's
 // blurRows) instead of the dense circulant: the same taps, so the same numbers.
 TEST(TargetBlur, BandedBlurEqualsPeriodicGaussianBlur) {
     const Image image = randomImage(256, 2, 5);
@@ -57,22 +57,28 @@ TEST(TargetBlur, BandedBlurEqualsPeriodicGaussianBlur) {
     }
 }
 
-// The curriculum's blur in the frequency domain: the same operator, so the same numbers, for
-// kernels from a third of a texel (the narrowest the pyramid curriculum applies) to wider than
-// the period, on every size of a 256² pyramid's levels.
-TEST(TargetBlur, FftBlurEqualsPeriodicGaussianBlur) {
-    for (int n : {256, 64, 8, 2}) {
-        const Image image = randomImage(n, 2, 7);
-        auto t = torch::from_blob(const_cast<float*>(image.pixels.data()), {int64_t(n) * n, 2});
-        for (double sigma : {0.34, 0.866, 2.5, 8.0, 40.0}) {
-            auto blurred = periodicBlur(t, n, sigma, BlurMethod::Fft).contiguous();
-            Image fft(n, n, 2);
-            std::copy(blurred.data_ptr<float>(), blurred.data_ptr<float>() + blurred.numel(), fft.pixels.begin());
-            // Float transforms round each of their log2(n²) <= 16 butterfly stages by an ulp of
-            // the running sums (values <= 2): well under the 1e-5 of the products above.
-            EXPECT_LT(largestDifference(periodicGaussianBlur(image, sigma), fft), 1e-5) << "n " << n << ", sigma " << sigma;
-        }
-    }
+// The curriculum's blur as direct sums over the taps, and in the frequency domain: the same
+// operator, so the same numbers, for kernels from a third of a texel (the narrowest the pyramid
+// curriculum applies) to wider than the period, on every size of a 256² pyramid's levels, with
+// channel counts that leave a row a whole number of vectors (7 x 256) or not (3 x 8, 7 x 2).
+TEST(TargetBlur, DirectAndFftBlurEqualPeriodicGaussianBlur) {
+    for (BlurMethod method : {BlurMethod::Direct, BlurMethod::Fft})
+        for (int n : {256, 64, 8, 2})
+            for (int c : {7, 3}) {
+                const Image image = randomImage(n, c, 7);
+                auto t = torch::from_blob(const_cast<float*>(image.pixels.data()), {int64_t(n) * n, c});
+                for (double sigma : {0.34, 0.866, 2.5, 8.0, 40.0}) {
+                    auto blurred = periodicBlur(t, n, sigma, method);
+                    ASSERT_TRUE(blurred.is_contiguous()) << "the texture lookups read the blurred levels by pointer";
+                    Image result(n, n, c);
+                    std::copy(blurred.data_ptr<float>(), blurred.data_ptr<float>() + blurred.numel(), result.pixels.begin());
+                    // Direct: the bound of the banded test above (the same float sums over the
+                    // taps). Fft: each of the log2(n²) <= 16 butterfly stages rounds by an ulp of
+                    // its running sums (values <= 2), well under 1e-5.
+                    EXPECT_LT(largestDifference(periodicGaussianBlur(image, sigma), result), 1e-5)
+                        << (method == BlurMethod::Fft ? "fft" : "direct") << ", n " << n << ", c " << c << ", sigma " << sigma;
+                }
+            }
 }
 
 // The blur is differentiated through (the latents' curriculum): with a symmetric kernel its
@@ -80,7 +86,7 @@ TEST(TargetBlur, FftBlurEqualsPeriodicGaussianBlur) {
 TEST(TargetBlur, BlurGradientIsTheBlurOfTheIncomingGradient) {
     const int n = 256, c = 3;
     const Image g = randomImage(n, c, 6);
-    for (BlurMethod method : {BlurMethod::Banded, BlurMethod::Fft})
+    for (BlurMethod method : {BlurMethod::Direct, BlurMethod::Banded, BlurMethod::Fft})
         for (double sigma : {1.0, 8.0}) {
             auto x = torch::rand({n * n, c}).requires_grad_(true);
             auto gt = torch::from_blob(const_cast<float*>(g.pixels.data()), {n * n, c});
@@ -90,7 +96,7 @@ TEST(TargetBlur, BlurGradientIsTheBlurOfTheIncomingGradient) {
             double worst = 0;
             for (int64_t k = 0; k < grad.numel(); ++k)
                 worst = std::max(worst, double(std::abs(grad.data_ptr<float>()[k] - expected.pixels[size_t(k)])));
-            EXPECT_LT(worst, 1e-5) << "sigma " << sigma << (method == BlurMethod::Fft ? ", fft" : ", banded");
+            EXPECT_LT(worst, 1e-5) << "sigma " << sigma << ", method " << int(method);
         }
 }
 
