@@ -1,11 +1,8 @@
 #include "train/fused_mlp.h"
+#include "train/vec.h"
 
 #include <algorithm>
 #include <cstring>
-
-// Vec is 64 bytes: GCC notes that passing it by value would change the ABI without AVX-512.
-// It is only ever a local of inlined code, never an argument of an emitted function.
-#pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace neumip::train {
 namespace {
@@ -15,22 +12,12 @@ using torch::autograd::variable_list;
 
 // Every width is padded to whole vectors of kLanes floats with zero weights, so the padding
 // adds nothing to a product and its activations stay 0.
-constexpr int kLanes = 16;
-typedef float Vec __attribute__((vector_size(kLanes * sizeof(float))));
+using namespace vec;
 // Samples per block: 8 rows x 2 vectors of accumulators fill 16 of AVX-512's 32 registers.
 constexpr int kRows = 8;
 constexpr int kColumnsPerBlock = 2 * kLanes;
 
 int padded(int64_t n) { return int((n + kLanes - 1) / kLanes * kLanes); }
-
-#define NEUMIP_INLINE inline __attribute__((always_inline))
-
-NEUMIP_INLINE Vec load(const float* p) {
-    Vec v;
-    std::memcpy(&v, p, sizeof v);
-    return v;
-}
-NEUMIP_INLINE void store(float* p, const Vec& v) { std::memcpy(p, &v, sizeof v); }
 
 enum class Epilogue { None, Relu, MaskedByPositive };
 

@@ -1,4 +1,5 @@
 #include "train/latent_blur.h"
+#include "train/vec.h"
 
 #include <cmath>
 #include <cstring>
@@ -9,22 +10,10 @@
 
 #include "imaging/periodic_blur.h"
 
-// Vec is 64 bytes: GCC notes that passing it by value would change the ABI without AVX-512.
-// It is only ever a local of inlined code, never an argument of an emitted function.
-#pragma GCC diagnostic ignored "-Wpsabi"
-
 namespace neumip::train {
 namespace {
 
-constexpr int kLanes = 16;
-typedef float Vec __attribute__((vector_size(kLanes * sizeof(float))));
-
-inline __attribute__((always_inline)) Vec load(const float* p) {
-    Vec v;
-    std::memcpy(&v, p, sizeof v);
-    return v;
-}
-inline __attribute__((always_inline)) void store(float* p, const Vec& v) { std::memcpy(p, &v, sizeof v); }
+using namespace vec;
 
 // The kernel as taps: offsets d (ascending) and weights w_d, out[i] = Σ_d w_d in[(i + d) mod n].
 // Offsets -h .. h, or 0 .. n - 1 with the folded weights where the kernel covers the period.
