@@ -54,6 +54,13 @@ void runBenchmark(const TrainOptions& options, int steps, bool keepMemory) {
         std::vector<double> ms, draw, fwd, bwd, opt;
     };
     auto phase = [&](const char* name, bool curriculum) {
+        // Once per phase, as in a run: freezing every step would also drop the frozen T_off's
+        // derived levels each step (NeuMipModel::offsetLevels keeps them while frozen).
+        for (Arm& arm : arms) {
+            arm.model.offsetBlurSigma = curriculum ? 4.0 : 0.0;
+            arm.model.pyramidBlurSigma = curriculum && options.pyramidCurriculum ? 4.0 : 0.0;
+            if (!curriculum) arm.model.setOffsetFrozen(true);
+        }
         Times times[2];
         using Clock = std::chrono::steady_clock;
         auto since = [](Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); };
@@ -62,9 +69,6 @@ void runBenchmark(const TrainOptions& options, int steps, bool keepMemory) {
             Arm& arm = arms[(k / kBlock) % 2];
             Times& tm = times[(k / kBlock) % 2];
             NeuMipModel& model = arm.model;
-            model.offsetBlurSigma = curriculum ? 4.0 : 0.0;
-            model.pyramidBlurSigma = curriculum && options.pyramidCurriculum ? 4.0 : 0.0;
-            if (!curriculum) model.setOffsetFrozen(true);
             const auto start = Clock::now();
             drawBatch(batch, t, options.seed, k, levels);
             const double tDraw = since(start);

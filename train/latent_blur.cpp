@@ -15,6 +15,9 @@ namespace {
 
 using namespace vec;
 
+// i modulo n in 0 .. n - 1, for negative i too: the texel a periodic offset lands on.
+int wrap(int i, int n) { return (i % n + n) % n; }
+
 // The kernel as taps: offsets d (ascending) and weights w_d, out[i] = Σ_d w_d in[(i + d) mod n].
 // Offsets -h .. h, or 0 .. n - 1 with the folded weights where the kernel covers the period.
 struct Taps {
@@ -26,7 +29,7 @@ struct Taps {
         const int first = 2 * h + 1 >= n ? 0 : -h, last = 2 * h + 1 >= n ? n - 1 : h;
         for (int d = first; d <= last; ++d) {
             offset.push_back(d);
-            weight.push_back(float(w[size_t((d % n + n) % n)]));
+            weight.push_back(float(w[size_t(wrap(d, n))]));
         }
     }
 };
@@ -68,7 +71,7 @@ torch::Tensor directBlur(const torch::Tensor& texture, int n, double sigma) {
     float* o = out.data_ptr<float>();
     std::vector<const float*> sources(static_cast<size_t>(count));
     for (int j = 0; j < n; ++j) {
-        for (int t = 0; t < count; ++t) sources[size_t(t)] = in + ((j + taps.offset[size_t(t)]) % n + n) % n * rowLength;
+        for (int t = 0; t < count; ++t) sources[size_t(t)] = in + wrap(j + taps.offset[size_t(t)], n) * rowLength;
         weightedSum(sources.data(), taps.weight.data(), count, int(rowLength), m + j * rowLength);
     }
     // Padded row: texels first .. n - 1 + last, so that texel i + d sits at (i + d - first) * c.
@@ -77,7 +80,7 @@ torch::Tensor directBlur(const torch::Tensor& texture, int n, double sigma) {
     for (int j = 0; j < n; ++j) {
         const float* row = m + j * rowLength;
         for (int i = first; i < n + last; ++i)
-            std::memcpy(padded.data() + (i - first) * c, row + (i % n + n) % n * c, size_t(c) * sizeof(float));
+            std::memcpy(padded.data() + (i - first) * c, row + wrap(i, n) * c, size_t(c) * sizeof(float));
         weightedSum(sources.data(), taps.weight.data(), count, int(rowLength), o + j * rowLength);
     }
     return out;
@@ -106,7 +109,7 @@ torch::Tensor circulantGaussian(int n, double sigma) {
     auto k = torch::empty({n, n});
     auto a = k.accessor<float, 2>();
     for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j) a[i][j] = float(w[((j - i) % n + n) % n]);
+        for (int j = 0; j < n; ++j) a[i][j] = float(w[size_t(wrap(j - i, n))]);
     return k;
 }
 
