@@ -2,7 +2,6 @@
 #include "train/vec.h"
 
 #include <algorithm>
-#include <cstring>
 
 namespace neumip::train {
 namespace {
