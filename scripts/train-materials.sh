@@ -48,10 +48,11 @@ RECIPE=${RECIPE:---loss log --cosine-factored --pyramid-curriculum --level-decay
 # "Mirror-sampled queries").
 declare -A DATASET=([cliff]=cliff_q_k256 [specular]=specular_qm_k256 [wool]=wool_qg_k256 [wool_twisted]=wool_twisted_q_k256
                     [wool_twisted_nooffset]=wool_twisted_q_k256 [cobbles]=cobbles_q_k256)
-# cliff and wool read their offset twice (--offset-steps 2: docs/training.md, "Offset steps"):
-# in 20-minute A/Bs +0.53 and +0.80 dB at level 0, every level up. wool_twisted's retrain with
-# two steps measured below its shipped file and was not shipped.
-declare -A EXTRA=([cliff]="$RECIPE --offset-steps 2" [specular]="$RECIPE" [wool]="$RECIPE --offset-steps 2"
+# cliff, wool and specular read their offset twice (--offset-steps 2: docs/training.md, "Offset
+# steps"): in 20-minute A/Bs +0.53, +0.80 and +0.88 dB at level 0; specular's retrain with it by
+# the faster trainer reached 19.44 dB against 17.96 with one step ("Shipped materials").
+# wool_twisted's retrain with two steps measured below its shipped file and was not shipped.
+declare -A EXTRA=([cliff]="$RECIPE --offset-steps 2" [specular]="$RECIPE --offset-steps 2" [wool]="$RECIPE --offset-steps 2"
                   [wool_twisted]="$RECIPE" [wool_twisted_nooffset]="$RECIPE --no-offset" [cobbles]="$RECIPE")
 declare -A WIDTH=([specular]=25)
 declare -A OFFSET_WIDTH=([specular]=25)
