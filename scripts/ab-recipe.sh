@@ -31,6 +31,7 @@
 #   b8192 ... queries per step (--batch; default 16384)
 #   df60 ... the learning rate decays over the last 0.60 of the run (--decay-fraction; default 0.3)
 #   nooff    no neural offset module (--no-offset: the twin's model)
+#   bake     the pyramid's last curriculum blur baked into the levels where it ends (--bake-pyramid-blur)
 #   peak6 ... the held learning rate 6e-3 (N e-3; --lr; default 3e-3), decaying to the same 3e-4
 #   mc20 ... min_cos of the offset's H 0.20 (--min-cos 0.N; default 0.6)
 #   ds4 ...  the decoder's direction inputs scaled by N while training (--direction-scale N)
@@ -80,6 +81,7 @@ run_arm() {  # MATERIAL ARM
             cos) extra+=(--cosine-factored) ;;
             half) extra+=(--decoder-inputs wi wo half) ;;
             pyr) extra+=(--pyramid-curriculum) ;;
+            bake) extra+=(--bake-pyramid-blur) ;;
             lr[0-9]*) extra+=(--latent-lr-scale "${option#lr}") ;;
             c[0-9]*) extra+=(--channels "${option#c}") ;;
             h[0-9]*) extra+=(--hidden "${option#h}") ;;

@@ -15,6 +15,7 @@ void saveCheckpoint(const std::filesystem::path& file, NeuMipModel& model, torch
     archive.write("seconds", torch::tensor(state.seconds, torch::kFloat64));
     archive.write("offset_frozen", torch::tensor(int64_t(state.offsetFrozen), torch::kInt64));
     archive.write("offset_frozen_at_step", torch::tensor(state.offsetFrozenAtStep, torch::kInt64));
+    archive.write("pyramid_blur_baked", torch::tensor(int64_t(state.pyramidBlurBaked), torch::kInt64));
     archive.write("config", c10::IValue(state.config));
     archive.write("average_count", torch::tensor(int64_t(state.average.size()), torch::kInt64));
     for (size_t k = 0; k < state.average.size(); ++k) archive.write("average." + std::to_string(k), state.average[k]);
@@ -49,6 +50,9 @@ CheckpointState loadCheckpoint(const std::filesystem::path& file, NeuMipModel& m
     state.seconds = read("seconds").item<double>();
     state.offsetFrozen = read("offset_frozen").item<int64_t>() != 0;
     state.offsetFrozenAtStep = read("offset_frozen_at_step").item<int64_t>();
+    // Checkpoints written before the bake existed never baked.
+    torch::Tensor baked;
+    if (archive.try_read("pyramid_blur_baked", baked)) state.pyramidBlurBaked = baked.item<int64_t>() != 0;
     // Checkpoints written before the parameter average existed have no count: none started.
     torch::Tensor averageCount;
     if (archive.try_read("average_count", averageCount))

@@ -16,6 +16,7 @@ struct CheckpointState {
     double seconds = 0;      // training time so far
     bool offsetFrozen = false;
     int64_t offsetFrozenAtStep = -1;
+    bool pyramidBlurBaked = false;
     std::string config;      // the run's shape and schedule; --resume refuses a different one
     std::vector<torch::Tensor> average;  // ParameterAverage::tensors(); empty when not started
     int64_t averageFromStep = -1;

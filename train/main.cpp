@@ -80,6 +80,8 @@ int main(int argc, char** argv) {
         ->capture_default_str()->check(CLI::Range(0.0, 0.99999));
     app.add_flag("--pyramid-curriculum", o.pyramidCurriculum,
                  "blur the pyramid levels too during the curriculum (sigma / 2^level)");
+    app.add_flag("--bake-pyramid-blur", o.bakePyramidBlur,
+                 "with --pyramid-curriculum: where the curriculum ends, bake its last blur into the levels instead of dropping it");
     app.add_flag("--cosine-factored", o.model.decoderLayout.cosineFactored,
                  "the decoder predicts M / cos(theta_i); cos(theta_i) is multiplied back");
     app.add_option("--seed", o.seed, "seed of the initialisation and of the query stream")->capture_default_str();

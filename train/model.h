@@ -48,6 +48,9 @@ public:
     void startFromFeatures(const std::vector<Texture>& chain, double scale, const std::string& what);
     // Bakes the current blur into T_off and stops training it.
     void freezeOffsetTexture();
+    // Bakes the current pyramid blur into the levels and sets pyramidBlurSigma to 0, so the
+    // model's output does not change where the curriculum ends.
+    void bakePyramidBlur();
     bool offsetFrozen() const { return frozen_; }
     void setOffsetFrozen(bool frozen);
 
@@ -65,6 +68,9 @@ public:
     void loadFrom(const Material& material);
 
 private:
+    // The pyramid levels as the decoder sees them: blurred by the curriculum while pyramidBlurSigma > 0.
+    std::vector<torch::Tensor> pyramidLevels();
+
     ModelOptions options_;
     std::vector<torch::Tensor> pyramid_;  // level s: [N_s * N_s, c], texel-major, rows v-up
     torch::Tensor offsetTexture_;         // [R * R, c_off] level 0

@@ -80,6 +80,9 @@ struct TrainOptions {
     double latentLearningRateScale = 1.0;
     // Also blur the pyramid during the curriculum (σ as the offset's, / 2^s per level), then not.
     bool pyramidCurriculum = false;
+    // Where the curriculum ends, bake its last pyramid blur into the levels (as T_off's is) instead
+    // of dropping it, so the decoder does not see the levels turn sharp from one step to the next.
+    bool bakePyramidBlur = false;
     // Level sampling: P(level s) proportional to 2^(-levelDecay s); 0: uniform over the levels.
     double levelDecay = 0.0;
     // Exponential moving average of the parameters from the end of the curriculum on, exported

@@ -165,7 +165,8 @@ std::string runConfig(const TrainOptions& o, const Dataset& d) {
         o.initFeatureScale, m.offsetSteps, m.directionScale, m.minCos,
         // Named only when set, so checkpoints written before the knee existed still resume.
         o.logKnee != 1.0 ? fmt::format(" log_knee={}", o.logKnee) : std::string(),
-        o.averageDecay > 0 ? fmt::format(" average_decay={}", o.averageDecay) : std::string());
+        o.averageDecay > 0 ? fmt::format(" average_decay={}", o.averageDecay) : std::string(),
+        o.bakePyramidBlur ? std::string(" bake_pyramid_blur=1") : std::string());
 }
 
 // Schedules, as functions of the run's progress f in [0, 1]: the step fraction, or with
@@ -312,6 +313,7 @@ TrainResult train(const TrainOptions& optionsIn) {
     const double sessionStartSeconds = trainingSeconds;
     int64_t lastGoodCheckpointStep = -1;
     int64_t frozenAtStep = state.offsetFrozenAtStep;
+    bool pyramidBlurBaked = state.pyramidBlurBaked;
     ProgressState progress;
     progress.iterations = o.iterations;
 
@@ -320,6 +322,7 @@ TrainResult train(const TrainOptions& optionsIn) {
         state.seconds = trainingSeconds;
         state.offsetFrozen = model.offsetFrozen();
         state.offsetFrozenAtStep = frozenAtStep;
+        state.pyramidBlurBaked = pyramidBlurBaked;
         state.average = average.tensors();
         state.averageFromStep = average.fromStep();
         saveCheckpoint(o.checkpoint, model, adam, state);
@@ -365,6 +368,11 @@ TrainResult train(const TrainOptions& optionsIn) {
             }
         }
         setLearningRate(adam, learningRateAt(o, f), o.latentLearningRateScale);
+        if (o.pyramidCurriculum && o.bakePyramidBlur && !pyramidBlurBaked && f >= o.curriculumFraction) {
+            model.pyramidBlurSigma = o.blurEnd;  // the σ the curriculum ends at: blurSigmaAt(o, fraction)
+            model.bakePyramidBlur();
+            pyramidBlurBaked = true;
+        }
         model.pyramidBlurSigma = o.pyramidCurriculum && f < o.curriculumFraction ? blurSigmaAt(o, f) : 0.0;
         if (targets.hasQueries())
             drawQueryBatch(batch, targets.queries, o.seed, step, levelSampler, first);
@@ -485,6 +493,7 @@ TrainResult train(const TrainOptions& optionsIn) {
     t["init_stddev"] = o.initStddev;
     t["latent_learning_rate_scale"] = o.latentLearningRateScale;
     t["pyramid_curriculum"] = o.pyramidCurriculum;
+    if (o.bakePyramidBlur) t["bake_pyramid_blur"] = true;
     t["level_decay"] = o.levelDecay;
     if (o.averageDecay > 0)
         t["parameter_average"] = {{"decay", o.averageDecay},

@@ -197,5 +197,35 @@ TEST(TrainerForward, FrozenOffsetLevelsFollowWritesToTheTexture) {
     for (const auto& level : after) EXPECT_TRUE(level.allclose(torch::full_like(level, 2.0))) << level.sizes();
 }
 
+// The curriculum's end with --bake-pyramid-blur: the levels take the blur the decoder saw, so the
+// output is the same one step later without it.
+TEST(TrainerForward, BakedPyramidBlurLeavesTheOutputUnchanged) {
+    const Material material = makeTestMaterial(smallMaterialOptions(5));
+    NeuMipModel model(optionsOf(material));
+    model.loadFrom(material);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    const int B = 2000, L = material.pyramid.levelCount();
+    QueryBatch q{torch::empty({B, 2}), torch::empty({B}), torch::empty({B, 3}), torch::empty({B, 3})};
+    for (int b = 0; b < B; ++b) {
+        const glm::vec3 wi = hemisphere(rng), wo = hemisphere(rng);
+        q.uv[b][0] = unit(rng), q.uv[b][1] = unit(rng);
+        q.level[b] = (L - 1) * unit(rng);
+        q.wi[b][0] = wi.x, q.wi[b][1] = wi.y, q.wi[b][2] = wi.z;
+        q.wo[b][0] = wo.x, q.wo[b][1] = wo.y, q.wo[b][2] = wo.z;
+    }
+    torch::NoGradGuard guard;
+    const auto sharp = model.forward(q);
+    model.pyramidBlurSigma = 1.5;  // levels 0-2 blurred (σ 1.5, 0.75, 0.375 texels), level 3 not
+    const auto blurred = model.forward(q);
+    // Otherwise the comparison below would pass without a bake.
+    ASSERT_GT((blurred - sharp).abs().max().item<double>(), 1e-3);
+    model.bakePyramidBlur();
+    EXPECT_EQ(model.pyramidBlurSigma, 0.0);
+    const auto baked = model.forward(q);
+    // The same float blur, then the same lookups and networks: a few ulps of the latents.
+    EXPECT_LT((baked - blurred).abs().max().item<double>(), 1e-5 * std::max(1.0, blurred.abs().max().item<double>()));
+}
+
 }  // namespace
 }  // namespace neumip::train
