@@ -235,7 +235,8 @@ std::vector<torch::Tensor> NeuMipModel::pyramidLevels() {
     return levels;
 }
 
-void NeuMipModel::bakePyramidBlur() {
+void NeuMipModel::bakePyramidBlur(double sigma) {
+    pyramidBlurSigma = sigma;
     {
         torch::NoGradGuard guard;
         const std::vector<torch::Tensor> blurred = pyramidLevels();

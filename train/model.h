@@ -48,9 +48,9 @@ public:
     void startFromFeatures(const std::vector<Texture>& chain, double scale, const std::string& what);
     // Bakes the current blur into T_off and stops training it.
     void freezeOffsetTexture();
-    // Bakes the current pyramid blur into the levels and sets pyramidBlurSigma to 0, so the
-    // model's output does not change where the curriculum ends.
-    void bakePyramidBlur();
+    // Bakes the pyramid blur of σ (as pyramidBlurSigma) into the levels and sets pyramidBlurSigma
+    // to 0: the output is then what it was with that blur, where the curriculum ends.
+    void bakePyramidBlur(double sigma);
     bool offsetFrozen() const { return frozen_; }
     void setOffsetFrozen(bool frozen);
 

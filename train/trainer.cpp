@@ -369,8 +369,7 @@ TrainResult train(const TrainOptions& optionsIn) {
         }
         setLearningRate(adam, learningRateAt(o, f), o.latentLearningRateScale);
         if (o.pyramidCurriculum && o.bakePyramidBlur && !pyramidBlurBaked && f >= o.curriculumFraction) {
-            model.pyramidBlurSigma = o.blurEnd;  // the σ the curriculum ends at: blurSigmaAt(o, fraction)
-            model.bakePyramidBlur();
+            model.bakePyramidBlur(blurSigmaAt(o, o.curriculumFraction));  // the σ of the curriculum's last step
             pyramidBlurBaked = true;
         }
         model.pyramidBlurSigma = o.pyramidCurriculum && f < o.curriculumFraction ? blurSigmaAt(o, f) : 0.0;

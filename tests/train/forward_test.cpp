@@ -220,7 +220,7 @@ TEST(TrainerForward, BakedPyramidBlurLeavesTheOutputUnchanged) {
     const auto blurred = model.forward(q);
     // Otherwise the comparison below would pass without a bake.
     ASSERT_GT((blurred - sharp).abs().max().item<double>(), 1e-3);
-    model.bakePyramidBlur();
+    model.bakePyramidBlur(1.5);
     EXPECT_EQ(model.pyramidBlurSigma, 0.0);
     const auto baked = model.forward(q);
     // The same float blur, then the same lookups and networks: a few ulps of the latents.
