@@ -52,10 +52,11 @@ std::vector<std::unique_ptr<MaterialEntry>> loadMaterials(const std::vector<std:
     return materials;
 }
 
-std::vector<Variant> makeVariants(const std::vector<std::unique_ptr<MaterialEntry>>& materials) {
+std::vector<Variant> makeVariants(const std::vector<std::unique_ptr<MaterialEntry>>& materials, const std::vector<VariantKind>& kinds) {
     std::vector<Variant> variants;
     for (const auto& m : materials)
         for (const VariantInfo& info : kVariants) {
+            if (std::find(kinds.begin(), kinds.end(), info.kind) == kinds.end()) continue;
             // A size variant answers one question: its error for its time.
             if (m->sizeVariant && !info.forSizeVariants) continue;
             Variant v{m.get(), info.kind, m->half.get(), {}};
@@ -163,6 +164,7 @@ PrecisionGap comparePrecisions(const std::vector<Variant>& variants, const std::
         if (f.kind != VariantKind::FloatLatents) continue;
         const Variant* h = findVariant(variants, f.material, VariantKind::NeuMip);
         if (!h) continue;
+        g.measured = true;
         auto compare = [&](const Image& x, const Image& y, const std::string& where) {
             const double d = maxAbsDifference(x, y), p = psnr(x, y, 1.0);
             if (d > g.worstAbs) g.worstAbs = d, g.worstAbsWhere = where;

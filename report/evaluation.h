@@ -55,10 +55,10 @@ struct Variant {
     std::string name() const { return variantName(kind); }
 };
 
-// Per material, the kinds of kVariants that apply, in that order. Error images use the
+// Per material, the kinds of kVariants among `kinds` that apply, in that order. Error images use the
 // specialised shader without folded scene constants, so one program serves every view (folding
 // changes only where constants are computed); the timed frames fold them, as captures do.
-std::vector<Variant> makeVariants(const std::vector<std::unique_ptr<MaterialEntry>>& materials);
+std::vector<Variant> makeVariants(const std::vector<std::unique_ptr<MaterialEntry>>& materials, const std::vector<VariantKind>& kinds);
 
 // Reference images by panel: per view (seed 1, and seed 2 for the noise floor) and per flat pair.
 struct References {
@@ -76,6 +76,7 @@ ErrorMeasures mean(const std::vector<ErrorMeasures>& values);
 
 // Half against float latents: the worst pixel and the worst image over every view and level.
 struct PrecisionGap {
+    bool measured = false;  // some material had both precisions among the variants
     double worstAbs = 0.0, worstPsnr = INFINITY;
     std::string worstAbsWhere = "every image identical", worstPsnrWhere = "every image identical";
 };

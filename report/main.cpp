@@ -20,6 +20,7 @@
 #include "report/reference_cache.h"
 #include "report/sphere_views.h"
 #include "report/timing_runs.h"
+#include "report/variants.h"
 #include "report/writers.h"
 
 using namespace neumip;
@@ -38,7 +39,12 @@ int main(int argc, char** argv) {
     int frames = 11, warmup = 2, timingSize = 512;
     bool noiseFloor = true;
     int classicRays = 4;
+    std::vector<std::string> variantKeys;
+    for (const VariantInfo& v : kVariants) variantKeys.push_back(v.key);
+    const std::vector<std::string> allVariantKeys = variantKeys;
     app.add_option("--materials", materialFolders, "trained material folders (default: materials/*.neumip, materials/variants/*.neumip)");
+    app.add_option("--variants", variantKeys, "variants to render and time (default: all; an A/B of materials needs only neumip)")
+        ->check(CLI::IsMember(allVariantKeys));
     app.add_option("--classic-rays", classicRays, "rays per texel and axis when baking the classic baseline's maps")->check(CLI::Range(1, 16));
     app.add_option("--views", viewsFile, "evaluation views (plane, orthographic)")->check(CLI::ExistingFile);
     app.add_option("--sphere-views", sphereFile, "sphere views, measured where both alphas are 1 (empty: none)");
@@ -87,7 +93,10 @@ int main(int argc, char** argv) {
         if (timed == views.end()) throw std::runtime_error("--timing-view " + timingView + ": no such view");
 
         const std::vector<std::unique_ptr<MaterialEntry>> materials = loadMaterials(materialFolders, *context, classicRays);
-        std::vector<Variant> variants = makeVariants(materials);
+        std::vector<VariantKind> kinds;
+        for (const std::string& key : variantKeys) kinds.push_back(variantKindOfKey(key));
+        std::vector<Variant> variants = makeVariants(materials, kinds);
+        if (variants.empty()) throw std::runtime_error("--variants: none of them applies to these materials");
 
         const References references = onlySphere ? References{} : renderReferences(materials, views, flats, cache, noiseFloor);
         const SphereReferences sphereReferences = renderSphereReferences(materials, spheres, cache, noiseFloor);

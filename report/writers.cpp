@@ -121,7 +121,7 @@ public:
           viewsFile(r.viewsFile), flatFile(r.flatFile), timingView(r.timingView), ref(r.reference), frames(r.timing.frames),
           timingSize(r.timing.size), runSeconds(r.runSeconds), floorMs(median(r.floor.wall)), floorCpu(median(r.floor.cpu)),
           worstAbs(r.precision.worstAbs), worstPsnr(r.precision.worstPsnr), worstAbsWhere(r.precision.worstAbsWhere),
-          worstPsnrWhere(r.precision.worstPsnrWhere) {}
+          worstPsnrWhere(r.precision.worstPsnrWhere), precisionMeasured(r.precision.measured) {}
 
     // The settings, the variants' means, the reference noise, the floor and half against float.
     void summary() {
@@ -154,6 +154,7 @@ public:
         md << fmt::format("| | trivial shader (floor) | {:.1f} | {:.1f} | | | | |\n\n", floorMs, floorCpu);
         md << "`reference, 2nd seed` is a second reference render (other seed) measured against the first: the Monte Carlo noise of "
               "the references. A noise-free perfect method would score about 3 dB higher in linear PSNR than this row.\n\n";
+        if (!precisionMeasured) return;  // --variants left out one of the two precisions
         md << fmt::format("**Half-float against float latents** (every view and level of every material): largest difference of any pixel "
                           "{:.3g} (linear radiance, {}); lowest PSNR between the two images {:.1f} dB ({}).\n\n", worstAbs, worstAbsWhere,
                           worstPsnr, worstPsnrWhere)
@@ -418,6 +419,7 @@ private:
     const int frames, timingSize;
     const double runSeconds, floorMs, floorCpu, worstAbs, worstPsnr;
     const std::string &worstAbsWhere, &worstPsnrWhere;
+    const bool precisionMeasured;
 };
 
 }  // namespace

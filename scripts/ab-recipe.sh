@@ -35,6 +35,7 @@
 #   peak6 ... the held learning rate 6e-3 (N e-3; --lr; default 3e-3), decaying to the same 3e-4
 #   mc20 ... min_cos of the offset's H 0.20 (--min-cos 0.N; default 0.6)
 #   be10 ... the curriculum's blur ends at σ 0.10 texel (--blur-end 0.N; default 1)
+#   cf20 ... the curriculum ends a fraction 0.20 into the run (--curriculum-fraction 0.N; default 1/3)
 #   ds4 ...  the decoder's direction inputs scaled by N while training (--direction-scale N)
 #   knee4 ... the log loss's knee K = N: MSE of K log1p(y / K) (--log-knee N; default 1, the authors')
 #   ema999 ... export the moving average of the parameters, decay 0.999 per step (--average-decay 0.N)
@@ -99,6 +100,7 @@ run_arm() {  # MATERIAL ARM
             os[0-9]*) extra+=(--offset-steps "${option#os}") ;;
             mc[0-9]*) extra+=(--min-cos "0.${option#mc}") ;;
             be[0-9]*) extra+=(--blur-end "0.${option#be}") ;;
+            cf[0-9]*) extra+=(--curriculum-fraction "0.${option#cf}") ;;
             ds[0-9]*) extra+=(--direction-scale "${option#ds}") ;;
             knee[0-9]*) extra+=(--log-knee "${option#knee}") ;;
             ema[0-9]*) extra+=(--average-decay "0.${option#ema}") ;;

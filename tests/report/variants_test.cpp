@@ -1,6 +1,7 @@
 // The report's variant table (report/variants.h) and the CSV field rules (report/writers.h).
 #include <cmath>
 #include <set>
+#include <stdexcept>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -31,6 +32,16 @@ TEST(ReportVariants, TablesTheyAppearIn) {
         EXPECT_EQ(v.forSizeVariants, v.kind == VariantKind::NeuMip);
         EXPECT_EQ(v.sameImagesAsNeuMip, v.kind == VariantKind::FloatLatents || v.kind == VariantKind::GeneralShader);
         EXPECT_EQ(v.detailed, v.kind == VariantKind::NeuMip || v.kind == VariantKind::OffsetOff || v.kind == VariantKind::ClassicPom);
+    }
+}
+
+TEST(ReportVariants, CommandLineKeysNameEachKindAndRefuseOthers) {
+    for (const VariantInfo& v : kVariants) EXPECT_EQ(variantKindOfKey(v.key), v.kind) << v.key;
+    try {
+        variantKindOfKey("NeuMIP");  // the table name is not a key
+        ADD_FAILURE() << "an unknown key was accepted";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("neumip, float-latents, general-shader, offset-off, classic"), std::string::npos) << e.what();
     }
 }
 
