@@ -52,8 +52,14 @@ declare -A DATASET=([cliff]=cliff_q_k256 [specular]=specular_qm_k256 [wool]=wool
 # steps"): in 20-minute A/Bs +0.53, +0.80 and +0.88 dB at level 0; specular's retrain with it by
 # the faster trainer reached 19.44 dB against 17.96 with one step ("Shipped materials").
 # wool_twisted's retrain with two steps measured below its shipped file and was not shipped.
-declare -A EXTRA=([cliff]="$RECIPE --offset-steps 2" [specular]="$RECIPE --offset-steps 2" [wool]="$RECIPE --offset-steps 2"
-                  [wool_twisted]="$RECIPE" [wool_twisted_nooffset]="$RECIPE --no-offset" [cobbles]="$RECIPE")
+# specular, wool_twisted and its twin bake the curriculum's last pyramid blur into the levels
+# (--bake-pyramid-blur: docs/training.md, "The curriculum's last step"): specular +1.43 dB at
+# level 0 in its A/B, and the retrains of specular and wool_twisted with it beat their shipped
+# files (19.67 against 19.44, 21.96 against 21.78 dB); cliff's retrain with it did not (25.81
+# against 25.82, its plane views -0.27 dB) nor wool's (26.06 against 26.64), so they drop the blur.
+BAKE=--bake-pyramid-blur
+declare -A EXTRA=([cliff]="$RECIPE --offset-steps 2" [specular]="$RECIPE --offset-steps 2 $BAKE" [wool]="$RECIPE --offset-steps 2"
+                  [wool_twisted]="$RECIPE $BAKE" [wool_twisted_nooffset]="$RECIPE --no-offset $BAKE" [cobbles]="$RECIPE")
 declare -A WIDTH=([specular]=25)
 declare -A OFFSET_WIDTH=([specular]=25)
 # Training-time budget in minutes (MINUTES overrides all).

@@ -148,7 +148,10 @@ double mean(const std::vector<double>& x) {
 
 std::string decoderInputsName(const DecoderLayout& layout) {
     std::string names;
-    for (DirectionInput d : layout.directions) names += (names.empty() ? "" : ",") + std::string(layout::directionInputName(d));
+    for (DirectionInput d : layout.directions) {
+        if (!names.empty()) names += ',';
+        names += layout::directionInputName(d);
+    }
     return names;
 }
 
@@ -178,10 +181,6 @@ double progressOf(const TrainOptions& o, int64_t step, double seconds) {
     if (o.maxMinutes > 0) f = std::max(f, seconds / (o.maxMinutes * 60));
     return std::min(f, 1.0);
 }
-double blurSigmaAt(const TrainOptions& o, double f) {
-    if (o.curriculumFraction <= 0 || o.blurStart <= 0) return 0.0;
-    return o.blurStart * std::pow(o.blurEnd / o.blurStart, std::min(1.0, f / o.curriculumFraction));
-}
 double learningRateAt(const TrainOptions& o, double f) {
     const double start = 1.0 - o.decayFraction;
     if (f <= start || o.decayFraction <= 0) return o.learningRate;
@@ -205,6 +204,11 @@ torch::optim::Adam makeOptimizer(NeuMipModel& model, double lr) {
 void onInterrupt(int) { stopRequested = true; }
 
 }  // namespace
+
+double blurSigmaAt(const TrainOptions& o, double f) {
+    if (o.curriculumFraction <= 0 || o.blurStart <= 0) return 0.0;
+    return o.blurStart * std::pow(o.blurEnd / o.blurStart, std::min(1.0, f / o.curriculumFraction));
+}
 
 const char* stopReasonName(StopReason reason) {
     switch (reason) {
@@ -360,7 +364,8 @@ TrainResult train(const TrainOptions& optionsIn) {
         const auto stepStart = Clock::now();
         if (o.model.offset && !model.offsetFrozen()) {
             if (f >= o.curriculumFraction) {
-                model.offsetBlurSigma = o.blurEnd;
+                // Frozen with the curriculum's last blur: --blur-end, or none when it never blurred.
+                model.offsetBlurSigma = blurSigmaAt(o, o.curriculumFraction);
                 model.freezeOffsetTexture();
                 frozenAtStep = step;
             } else {

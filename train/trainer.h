@@ -23,6 +23,11 @@ struct TrainResult {
 // the checkpoint and CSV log as it goes). Throws DatasetError / std::runtime_error on bad input.
 TrainResult train(const TrainOptions& options);
 
+// The curriculum's blur σ (texels, on level 0) at fraction f of the run: --blur-start decaying
+// exponentially to --blur-end at --curriculum-fraction, then held; 0 when it never blurs
+// (--blur-start 0 or --curriculum-fraction 0). T_off is frozen with its value at the end.
+double blurSigmaAt(const TrainOptions& o, double f);
+
 // Ask a running train() to checkpoint and return (what Ctrl-C does).
 void requestStop();
 

@@ -1,5 +1,6 @@
 // A short training run on the synthetic dataset: validation PSNR rises, the file carries its
 // provenance, Ctrl-C + --resume reproduces the uninterrupted run, NaN stops with a checkpoint.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -22,6 +23,21 @@ double mean(const std::vector<double>& x) {
 }
 
 TrainOptions smokeOptions(const std::filesystem::path& dir) { return test::shortRunOptions(dir); }
+
+TEST(TrainerCurriculum, BlurDecaysToItsEndAndNeverBlursWithoutAStart) {
+    TrainOptions o;
+    o.blurStart = 8, o.blurEnd = 1, o.curriculumFraction = 0.25;
+    EXPECT_DOUBLE_EQ(blurSigmaAt(o, 0.0), 8.0);
+    EXPECT_NEAR(blurSigmaAt(o, 0.125), std::sqrt(8.0), 1e-12) << "exponential: halfway in time, the geometric mean";
+    EXPECT_NEAR(blurSigmaAt(o, 0.25), 1.0, 1e-12);
+    EXPECT_NEAR(blurSigmaAt(o, 0.9), 1.0, 1e-12) << "held after the curriculum: what T_off is frozen with";
+    // A curriculum that never blurs freezes T_off unblurred, not at --blur-end.
+    o.blurStart = 0;
+    EXPECT_EQ(blurSigmaAt(o, 0.0), 0.0);
+    EXPECT_EQ(blurSigmaAt(o, 0.25), 0.0);
+    o.blurStart = 8, o.curriculumFraction = 0;
+    EXPECT_EQ(blurSigmaAt(o, 0.5), 0.0);
+}
 
 TEST(TrainerSmoke, ValidationPsnrRises) {
     const auto dir = scratch("smoke");
