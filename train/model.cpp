@@ -225,24 +225,21 @@ void NeuMipModel::freezeOffsetTexture() {
     setOffsetFrozen(true);
 }
 
-std::vector<torch::Tensor> NeuMipModel::pyramidLevels() {
+std::vector<torch::Tensor> NeuMipModel::pyramidLevels(double blurSigma) {
     std::vector<torch::Tensor> levels = pyramid_;
-    if (pyramidBlurSigma > 0.0)
+    if (blurSigma > 0.0)
         for (int s = 0; s < options_.levels; ++s) {
-            const double sigma = std::ldexp(pyramidBlurSigma, -s);
+            const double sigma = std::ldexp(blurSigma, -s);
             if (sigma >= 1.0 / 3.0) levels[s] = periodicBlur(pyramid_[s], options_.resolution >> s, sigma);
         }
     return levels;
 }
 
 void NeuMipModel::bakePyramidBlur(double sigma) {
-    pyramidBlurSigma = sigma;
-    {
-        torch::NoGradGuard guard;
-        const std::vector<torch::Tensor> blurred = pyramidLevels();
-        for (int s = 0; s < options_.levels; ++s)
-            if (!blurred[s].is_same(pyramid_[s])) pyramid_[s].copy_(blurred[s]);
-    }
+    torch::NoGradGuard guard;
+    const std::vector<torch::Tensor> blurred = pyramidLevels(sigma);
+    for (int s = 0; s < options_.levels; ++s)
+        if (!blurred[s].is_same(pyramid_[s])) pyramid_[s].copy_(blurred[s]);
     pyramidBlurSigma = 0.0;
 }
 
@@ -268,7 +265,7 @@ torch::Tensor NeuMipModel::forward(const QueryBatch& q, bool nonNegative) {
             uv = (q.uv + r * woxy / cosine).contiguous();
         }
     }
-    auto v = trilinearLookup(pyramidLevels(), uv, q.level);
+    auto v = trilinearLookup(pyramidLevels(pyramidBlurSigma), uv, q.level);
     std::vector<torch::Tensor> inputs;
     for (DirectionInput d : options_.decoderLayout.directions) {
         if (d == DirectionInput::Wi) inputs.push_back(q.wi.slice(1, 0, 2));

@@ -68,8 +68,8 @@ public:
     void loadFrom(const Material& material);
 
 private:
-    // The pyramid levels as the decoder sees them: blurred by the curriculum while pyramidBlurSigma > 0.
-    std::vector<torch::Tensor> pyramidLevels();
+    // The pyramid levels blurred by σ = blurSigma / 2^s on level s (the curriculum's blur; 0: as they are).
+    std::vector<torch::Tensor> pyramidLevels(double blurSigma);
 
     ModelOptions options_;
     std::vector<torch::Tensor> pyramid_;  // level s: [N_s * N_s, c], texel-major, rows v-up

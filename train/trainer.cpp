@@ -318,6 +318,9 @@ TrainResult train(const TrainOptions& optionsIn) {
     int64_t lastGoodCheckpointStep = -1;
     int64_t frozenAtStep = state.offsetFrozenAtStep;
     bool pyramidBlurBaked = state.pyramidBlurBaked;
+    // T_off is frozen, and the pyramid baked, with the curriculum's last blur: --blur-end, or none
+    // when it never blurred.
+    const double lastCurriculumSigma = blurSigmaAt(o, o.curriculumFraction);
     ProgressState progress;
     progress.iterations = o.iterations;
 
@@ -364,8 +367,7 @@ TrainResult train(const TrainOptions& optionsIn) {
         const auto stepStart = Clock::now();
         if (o.model.offset && !model.offsetFrozen()) {
             if (f >= o.curriculumFraction) {
-                // Frozen with the curriculum's last blur: --blur-end, or none when it never blurred.
-                model.offsetBlurSigma = blurSigmaAt(o, o.curriculumFraction);
+                model.offsetBlurSigma = lastCurriculumSigma;
                 model.freezeOffsetTexture();
                 frozenAtStep = step;
             } else {
@@ -374,7 +376,7 @@ TrainResult train(const TrainOptions& optionsIn) {
         }
         setLearningRate(adam, learningRateAt(o, f), o.latentLearningRateScale);
         if (o.pyramidCurriculum && o.bakePyramidBlur && !pyramidBlurBaked && f >= o.curriculumFraction) {
-            model.bakePyramidBlur(blurSigmaAt(o, o.curriculumFraction));  // the σ of the curriculum's last step
+            model.bakePyramidBlur(lastCurriculumSigma);
             pyramidBlurBaked = true;
         }
         model.pyramidBlurSigma = o.pyramidCurriculum && f < o.curriculumFraction ? blurSigmaAt(o, f) : 0.0;
