@@ -60,8 +60,13 @@ declare -A DATASET=([cliff]=cliff_q_k256 [specular]=specular_qm_k256 [wool]=wool
 BAKE=--bake-pyramid-blur
 declare -A EXTRA=([cliff]="$RECIPE --offset-steps 2" [specular]="$RECIPE --offset-steps 2 $BAKE" [wool]="$RECIPE --offset-steps 2"
                   [wool_twisted]="$RECIPE $BAKE" [wool_twisted_nooffset]="$RECIPE --no-offset $BAKE" [cobbles]="$RECIPE")
-declare -A WIDTH=([specular]=25)
-declare -A OFFSET_WIDTH=([specular]=25)
+# cliff, wool_twisted, its twin and cobbles have a 48-wide decoder (the offset network stays 16
+# wide; docs/training.md, "Decoder width 48" and "Shipped materials"): in the A/B cliff and
+# wool_twisted gained 0.43 / 0.46 dB at level 0, and the retrains beat the 32-wide files on the
+# report's plane views (cliff +0.24, wool_twisted +0.65, cobbles +0.49 dB). wool lost 1.15 dB at
+# 48 (it overfits) and specular's retrain at 48 lost 2.6 dB, so they keep 32 and 25.
+declare -A WIDTH=([specular]=25 [cobbles]=48 [cliff]=48 [wool_twisted]=48 [wool_twisted_nooffset]=48)
+declare -A OFFSET_WIDTH=([specular]=25 [cobbles]=16 [cliff]=16 [wool_twisted]=16 [wool_twisted_nooffset]=16)
 # Training-time budget in minutes (MINUTES overrides all).
 declare -A MINUTES=([cliff]=20 [specular]=20 [wool]=20 [wool_twisted]=20 [wool_twisted_nooffset]=20 [cobbles]=20)
 if [ -n "${MINUTES_ALL:-}" ]; then for k in "${!MINUTES[@]}"; do MINUTES[$k]=$MINUTES_ALL; done; fi
