@@ -64,8 +64,8 @@ declare -A EXTRA=([cliff]="$RECIPE --offset-steps 2" [specular]="$RECIPE --offse
 # wide; docs/training.md, "Decoder width 48" and "Shipped materials"): in the A/B cliff and
 # wool_twisted gained 0.43 / 0.46 dB at level 0, and the retrains beat the 32-wide files on the
 # report's plane views (cliff +0.24, wool_twisted +0.65, cobbles +0.49 dB). wool lost 1.15 dB at
-# 48 (it overfits) and specular's retrain at 48 made 17.07 dB at level 0 against its shipped
-# file's 19.67 (a rerun of its shipped command made 17.12), so they keep 32 and 25.
+# 48 (it overfits) and specular's retrain at 48 made 17.07 dB at level 0 where three runs of its
+# shipped command made 19.46-19.97, so they keep 32 and 25.
 declare -A WIDTH=([specular]=25 [cobbles]=48 [cliff]=48 [wool_twisted]=48 [wool_twisted_nooffset]=48)
 declare -A OFFSET_WIDTH=([specular]=25 [cobbles]=16 [cliff]=16 [wool_twisted]=16 [wool_twisted_nooffset]=16)
 # Training-time budget in minutes (MINUTES overrides all).
