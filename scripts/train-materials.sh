@@ -67,14 +67,14 @@ declare -A EXTRA=([cliff]="$RECIPE --offset-steps 2" [specular]="$RECIPE --offse
 # 48 (it overfits) and specular's retrain at 48 made 17.07 dB at level 0 where three runs of its
 # shipped command made 19.46-19.97, so they keep 32 and 25.
 declare -A WIDTH=([specular]=25 [cobbles]=48 [cliff]=48 [wool_twisted]=48 [wool_twisted_nooffset]=48)
-declare -A OFFSET_WIDTH=([specular]=25 [cobbles]=16 [cliff]=16 [wool_twisted]=16 [wool_twisted_nooffset]=16)
+declare -A OFFSET_WIDTH=([specular]=25)
 # Training-time budget in minutes (MINUTES overrides all).
 declare -A MINUTES=([cliff]=20 [specular]=20 [wool]=20 [wool_twisted]=20 [wool_twisted_nooffset]=20 [cobbles]=20)
 if [ -n "${MINUTES_ALL:-}" ]; then for k in "${!MINUTES[@]}"; do MINUTES[$k]=$MINUTES_ALL; done; fi
 declare -A OUTDIR=()
 
 # Size variants of wool_twisted for the report's error-against-time plot (docs/report.md): the
-# same data, seed and budget, one size changed. --hidden sets both networks' width.
+# same data, seed and budget, one size changed. Each variant's width is both networks' width.
 # The variants are 25 wide unless named otherwise (the width they were made with); wool_twisted_c7h25
 # is the width-25 control trained under the same machine load as the
 # others (a time-bound run's step count depends on the load).
@@ -84,7 +84,7 @@ VARIANTS=(wool_twisted_h16 wool_twisted_h48 wool_twisted_c4 wool_twisted_c12 woo
 declare -A VARIANT_WIDTH=([wool_twisted_h16]=16 [wool_twisted_h48]=48)
 declare -A CHANNELS=([wool_twisted_c4]=4 [wool_twisted_c12]=12)
 for v in "${VARIANTS[@]}"; do
-  WIDTH[$v]=${VARIANT_WIDTH[$v]:-25}
+  WIDTH[$v]=${VARIANT_WIDTH[$v]:-25}; OFFSET_WIDTH[$v]=${WIDTH[$v]}
   DATASET[$v]=wool_twisted; EXTRA[$v]=""; MINUTES[$v]=10; OUTDIR[$v]=materials/variants
 done
 DATASET[wool_twisted_wide]=wool_twisted_wide
@@ -109,7 +109,7 @@ mkdir -p docs/training "$BUILD/checkpoints" materials/variants out
 train_one() {  # NAME
   local name=$1 out="${OUTDIR[$1]:-materials}/$1.neumip"
   local cmd=("$TRAIN" "datasets/${DATASET[$name]}" --out "$out" --name "$name"
-       --description "${DESCRIPTION[$name]}" $COMMON --hidden "${WIDTH[$name]:-$HIDDEN}" --offset-hidden "${OFFSET_WIDTH[$name]:-${WIDTH[$name]:-$OFFSET_HIDDEN}}" --channels "${CHANNELS[$name]:-7}" --max-minutes "${MINUTES[$name]}" ${EXTRA[$name]}
+       --description "${DESCRIPTION[$name]}" $COMMON --hidden "${WIDTH[$name]:-$HIDDEN}" --offset-hidden "${OFFSET_WIDTH[$name]:-$OFFSET_HIDDEN}" --channels "${CHANNELS[$name]:-7}" --max-minutes "${MINUTES[$name]}" ${EXTRA[$name]}
        --log "docs/training/$name.csv" --checkpoint "$BUILD/checkpoints/$name.ckpt")
   echo "+ ${cmd[*]}"
   "${cmd[@]}"
