@@ -35,7 +35,9 @@ std::string fragmentSource(const Material& m, BareProbe probe) {
                                                              : fmt::format("    {}\n", shift);
     }
     std::vector<std::string> in = directionInputs(m.decoderLayout);
-    for (const std::string& name : latentInputs("v", m.pyramid.channels)) in.push_back(name);
+    // A light read's inputs take the same latents: the probe times the network, not the second fetch.
+    for (int read = 0; read < m.decoderLayout.latentReads(); ++read)
+        for (const std::string& name : latentInputs("v", m.pyramid.channels)) in.push_back(name);
     std::vector<std::string> outputs;
     for (int k = 0; k < m.decoder.outputs(); ++k) outputs.push_back(fmt::format("y[{}] =", k));
     f += generateNetwork(m.decoder,

@@ -11,9 +11,10 @@ vec3 applyHead(float y[HEAD_OUTPUTS], bool shadow) {
 #endif
 }
 
-vec3 decode(vec3 wi, vec3 wo, vec4 latent[LATENT_TEXTURES], bool shadow) {
+// `lightLatent`: the light read's lookup; the network reads it only when LIGHT_READ is 1.
+vec3 decode(vec3 wi, vec3 wo, vec4 latent[LATENT_TEXTURES], vec4 lightLatent[LATENT_TEXTURES], bool shadow) {
     float y[HEAD_OUTPUTS];
-    decoderNetwork(wi, wo, latent, y);
+    decoderNetwork(wi, wo, latent, lightLatent, y);
     vec3 rgb = applyHead(y, shadow);
 #if COSINE_FACTORED
     rgb *= wi.z;  // the head gives M / cos θi

@@ -18,8 +18,9 @@ void main() {
     }
 
     vec2 lookup = p.uv;
+    float depth = 0.0;
 #if HAS_OFFSET
-    if (OFFSET_ENABLED) lookup = offsetUv(p.uv, p.level, p.wo);
+    if (OFFSET_ENABLED) lookup = offsetUv(p.uv, p.level, p.wo, depth);
 #endif
 
 #if VIEW_LEVEL
@@ -34,7 +35,13 @@ void main() {
     float value = latent[LATENT_CHANNEL / 4][LATENT_CHANNEL % 4];
     fragColor = vec4(vec3(clamp(0.5 + 0.5 * value, 0.0, 1.0)), 1.0);
 #else
-    vec3 rgb = decode(p.wi, p.wo, latent, SHADOW_ENABLED) * p.irradianceScale;
+#if LIGHT_READ
+    vec4 lightLatent[LATENT_TEXTURES];
+    samplePyramid(lightReadUv(lookup, depth, p.wi), p.level, lightLatent);
+#else
+    vec4 lightLatent[LATENT_TEXTURES] = latent;  // not read by the network
+#endif
+    vec3 rgb = decode(p.wi, p.wo, latent, lightLatent, SHADOW_ENABLED) * p.irradianceScale;
     fragColor = vec4(finiteOrZero(rgb), 1.0);
 #endif
 #endif

@@ -4,14 +4,16 @@
 // steps u_{k+1} = u + r(u_k) d, material.json offset.steps; model/offset.cpp).
 // offsetNetwork() is generated with the material's weights baked in, sampleOffsetTexture() and
 // its samplers uOffset0.. with one fetch per RGBA texture (render/shader_source.cpp).
-vec2 offsetUv(vec2 uv, float level, vec3 wo) {
+// `depth` receives the last step's r, which the light read follows.
+vec2 offsetUv(vec2 uv, float level, vec3 wo, out float depth) {
     float offsetLevel = min(level, float(OFFSET_LEVELS - 1));
     vec2 lookup = uv;
+    depth = 0.0;
     for (int step = 0; step < OFFSET_STEPS; ++step) {
         vec4 t[OFFSET_TEXTURES];
         sampleOffsetTexture(lookup, offsetLevel, t);
-        float r = offsetNetwork(t, wo.xy);
-        lookup = uv + r * wo.xy / offsetCosine(wo.z, OFFSET_MIN_COS);
+        depth = offsetNetwork(t, wo.xy);
+        lookup = uv + depth * wo.xy / offsetCosine(wo.z, OFFSET_MIN_COS);
     }
     return lookup;
 }

@@ -5,6 +5,7 @@
 // (model/), the trainer (train/) and the shader generator (render/, which emits these constants
 // into the GLSL) all read it, so no number or input order of the model is written twice.
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,17 @@ enum class Head { YuvExpShadow, Rgb };
 // frame. Wi, Wo: ωi, ωo. Half: the half vector normalize(ωi + ωo).
 enum class DirectionInput { Wi, Wo, Half };
 
+// The light read (version 4 files, docs/conventions.md "The light read"): the decoder also reads the pyramid on the
+// shadow ray of the visible point, u_L = u' - scale r (ωi.x, ωi.y) / max(ωi.z, minCos), where u'
+// is the offset lookup and r the offset network's depth of its last step (r < 0 below the top of
+// the layer, so scale 1 is where the ray leaves the layer and 0.5 its midpoint). One lookup cannot
+// see a shadow cast from far along ωi; this second one gives the decoder the latents there.
+struct LightRead {
+    float scale = 0.5f;
+    float minCos = 0.2f;
+    bool operator==(const LightRead&) const = default;
+};
+
 // What the decoder reads and what its output means. Version 1 files mean the defaults.
 struct DecoderLayout {
     // Before the latents, in this order.
@@ -25,9 +37,12 @@ struct DecoderLayout {
     // true: the head gives M / cos θi and every evaluator multiplies cos θi back, so M vanishes
     // continuously at the horizon (NEUMIP.md §1).
     bool cosineFactored = false;
+    // Its latents follow the first lookup's (needs the offset module).
+    std::optional<LightRead> lightRead;
 
     int directionValues() const { return 2 * int(directions.size()); }
-    int inputs(int latentChannels) const { return directionValues() + latentChannels; }
+    int latentReads() const { return lightRead ? 2 : 1; }
+    int inputs(int latentChannels) const { return directionValues() + latentReads() * latentChannels; }
     bool operator==(const DecoderLayout&) const = default;
 };
 

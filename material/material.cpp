@@ -107,8 +107,14 @@ void validateMaterial(const Material& m, const std::string& where) {
     const int directions = m.decoderLayout.directionValues();
     if (directions == 0) fail("decoder.inputs", "names no direction");
     if (m.decoder.inputs() != m.decoderLayout.inputs(c))
-        fail("decoder.network[0].weight", fmt::format("takes {} inputs, the decoder needs {} direction values + {} channels = {}",
-                                                      m.decoder.inputs(), directions, c, m.decoderLayout.inputs(c)));
+        fail("decoder.network[0].weight",
+             fmt::format("takes {} inputs, the decoder needs {} direction values + {} x {} channels = {}", m.decoder.inputs(),
+                         directions, m.decoderLayout.latentReads(), c, m.decoderLayout.inputs(c)));
+    if (const auto& light = m.decoderLayout.lightRead) {
+        if (!m.offset) fail("decoder.light_read", "needs the offset module (it follows the offset network's depth)");
+        if (!(std::isfinite(light->scale) && light->scale != 0.0f)) fail("decoder.light_read.scale", "must be a finite non-zero number");
+        if (!(light->minCos > 0.0f && light->minCos <= 1.0f)) fail("decoder.light_read.min_cos", "must be in (0, 1]");
+    }
     if (m.decoder.outputs() != layout::headOutputs(m.head))
         fail("decoder.network", fmt::format("gives {} outputs, head \"{}\" needs {}", m.decoder.outputs(),
                                             layout::headName(m.head), layout::headOutputs(m.head)));
@@ -177,7 +183,9 @@ Material loadMaterial(const fs::path& folder) {
         decoder.onlyKeys({"network", "head"});
     } else {
         // Version 2 declares the decoder's direction inputs and whether the cosine is factored out.
-        decoder.onlyKeys({"network", "head", "inputs", "cosine_factored"});
+        // Version 4 may add the light read.
+        if (version < 4) decoder.onlyKeys({"network", "head", "inputs", "cosine_factored"});
+        else decoder.onlyKeys({"network", "head", "inputs", "cosine_factored", "light_read"});
         const JsonField inputs = decoder["inputs"];
         if (!inputs.value().is_array()) inputs.fail("must be a list of direction names (wi, wo, half)");
         m.decoderLayout.directions.clear();
@@ -188,6 +196,12 @@ Material loadMaterial(const fs::path& folder) {
             m.decoderLayout.directions.push_back(d);
         }
         m.decoderLayout.cosineFactored = decoder["cosine_factored"].boolean();
+        if (version >= 4) {
+            if (auto light = decoder.find("light_read"); light && !light->isNull()) {
+                light->onlyKeys({"scale", "min_cos"});
+                m.decoderLayout.lightRead = LightRead{float((*light)["scale"].number()), float((*light)["min_cos"].number())};
+            }
+        }
     }
     if (j.contains("training")) m.training = j["training"];
     validateMaterial(m, file.string());
@@ -231,6 +245,8 @@ void saveMaterial(const Material& m, const fs::path& folder, bool half) {
                     {"head", layout::headName(m.head)},
                     {"inputs", inputs},
                     {"cosine_factored", m.decoderLayout.cosineFactored}};
+    if (const auto& light = m.decoderLayout.lightRead)
+        j["decoder"]["light_read"] = {{"scale", light->scale}, {"min_cos", light->minCos}};
     if (!m.training.is_null()) j["training"] = m.training;
     std::ofstream(folder / "material.json") << j.dump(1) << "\n";
 }

@@ -15,7 +15,8 @@ namespace neumip {
 
 // Version 2 adds decoder.inputs and decoder.cosine_factored; version 1 files mean
 // ["wi", "wo"] and false, and still load. Version 3 adds offset.steps; older files mean 1.
-inline constexpr int kMaterialVersion = 3;
+// Version 4 adds the optional decoder.light_read; older files have none.
+inline constexpr int kMaterialVersion = 4;
 inline constexpr int kMaxOffsetSteps = 8;
 
 struct MaterialError : std::runtime_error {
@@ -73,7 +74,7 @@ struct Material {
     float baseRadius = 0.5f;  // σ0 in level-0 texels
     LatentPyramid pyramid;
     std::optional<OffsetModule> offset;
-    Mlp decoder;              // [directions of decoderLayout, v_0 .. v_{c-1}] -> head inputs
+    Mlp decoder;              // [directions of decoderLayout, v_0 .. v_{c-1}, light read's v_0 .. v_{c-1}] -> head inputs
     DecoderLayout decoderLayout;
     Head head = Head::YuvExpShadow;
     nlohmann::json training;  // provenance, null when absent

@@ -31,7 +31,7 @@ void appendDirectionInputs(const DecoderLayout& layout, glm::vec3 wi, glm::vec3 
 glm::vec3 decode(const Material& m, const float* latent, glm::vec3 wi, glm::vec3 wo, bool shadow) {
     std::vector<float> input;
     appendDirectionInputs(m.decoderLayout, wi, wo, input);
-    input.insert(input.end(), latent, latent + m.pyramid.channels);
+    input.insert(input.end(), latent, latent + m.decoderLayout.latentReads() * m.pyramid.channels);
     const std::vector<float> y = runMlp(m.decoder, std::move(input));
     const glm::vec3 rgb = applyHead(m.head, y.data(), shadow);
     return m.decoderLayout.cosineFactored ? rgb * wi.z : rgb;

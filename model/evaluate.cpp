@@ -7,6 +7,7 @@
 #include "material/layout.h"
 #include "model/decoder.h"
 #include "model/guards.h"
+#include "model/light_read.h"
 #include "model/offset.h"
 #include "model/pyramid.h"
 #include "scene/footprint.h"
@@ -18,12 +19,15 @@ glm::vec3 evaluateAtLevel(const Material& m, glm::vec2 uv, float level, glm::vec
     if (!(wi.z > 0.0f) || !(wo.z > 0.0f)) return glm::vec3(0.0f);  // also false for NaN
     if (!std::isfinite(uv.x) || !std::isfinite(uv.y) || std::isnan(level)) return glm::vec3(0.0f);
     glm::vec2 lookup = uv;
+    float depth = 0.0f;
     if (options.offset && m.offset) {
         const float offsetLevel = std::clamp(level, 0.0f, float(m.offset->texture.levelCount() - 1));
-        lookup = offsetUv(*m.offset, uv, offsetLevel, wo);
+        lookup = offsetUv(*m.offset, uv, offsetLevel, wo, &depth);
     }
-    float latent[layout::kMaxLatentChannels];
+    float latent[2 * layout::kMaxLatentChannels];
     samplePyramid(m.pyramid, lookup, level, latent);
+    if (const auto& light = m.decoderLayout.lightRead)
+        samplePyramid(m.pyramid, lightReadUv(*light, lookup, depth, wi), level, latent + m.pyramid.channels);
     return finiteOrZero(decode(m, latent, wi, wo, options.shadow));
 }
 

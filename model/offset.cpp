@@ -14,11 +14,12 @@ float offsetDepth(const OffsetModule& offset, glm::vec2 uv, float level, glm::ve
     return runMlp(offset.network, std::move(input))[0];
 }
 
-glm::vec2 offsetUv(const OffsetModule& offset, glm::vec2 uv, float level, glm::vec3 wo) {
+glm::vec2 offsetUv(const OffsetModule& offset, glm::vec2 uv, float level, glm::vec3 wo, float* depth) {
     glm::vec2 lookup = uv;
     for (int step = 0; step < offset.steps; ++step) {
         const float r = offsetDepth(offset, lookup, level, wo);
         lookup = uv + r * glm::vec2(wo.x, wo.y) / offsetCosine(wo.z, offset.minCos);
+        if (depth) *depth = r;
     }
     return lookup;
 }

@@ -8,6 +8,8 @@
 namespace neumip {
 
 float offsetDepth(const OffsetModule& offset, glm::vec2 uv, float level, glm::vec3 wo);
-glm::vec2 offsetUv(const OffsetModule& offset, glm::vec2 uv, float level, glm::vec3 wo);
+// u' after offset.steps fixed-point steps; `depth`, when given, receives the last step's r (the
+// light read follows it).
+glm::vec2 offsetUv(const OffsetModule& offset, glm::vec2 uv, float level, glm::vec3 wo, float* depth = nullptr);
 
 }  // namespace neumip

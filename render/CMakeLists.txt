@@ -1,5 +1,5 @@
 # The GLSL files are compiled into the binaries (no install paths to find at run time).
-set(GLSL_FILES guards.glsl frame.glsl pyramid.glsl offset.glsl decoder.glsl surface_point.glsl pass_inputs.glsl brdf.glsl neumip.frag classic.frag surface.frag mesh.vert fullscreen.vert display.frag)
+set(GLSL_FILES guards.glsl frame.glsl pyramid.glsl offset.glsl light_read.glsl decoder.glsl surface_point.glsl pass_inputs.glsl brdf.glsl neumip.frag classic.frag surface.frag mesh.vert fullscreen.vert display.frag)
 set(GLSL_HEADER "#pragma once\n// Generated from glsl/ by render/CMakeLists.txt.\nnamespace neumip::glsl {\n")
 foreach(f ${GLSL_FILES})
   file(READ ${PROJECT_SOURCE_DIR}/glsl/${f} content)

@@ -57,6 +57,11 @@ MaterialIdentity identifyMaterial(const Material& m) {
     h.add(int(m.decoderLayout.directions.size()));
     for (DirectionInput d : m.decoderLayout.directions) h.add(int(d));
     h.add(int(m.decoderLayout.cosineFactored));
+    h.add(int(m.decoderLayout.lightRead.has_value()));
+    if (const auto& light = m.decoderLayout.lightRead) {
+        h.add(light->scale);
+        h.add(light->minCos);
+    }
     h.add(m.decoder);
     h.add(int(m.offset.has_value()));
     if (m.offset) {

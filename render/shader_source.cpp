@@ -189,6 +189,12 @@ ShaderSources generateShaders(const Material& m, const Shot& shot, const ShaderO
     define("COSINE_FACTORED", m.decoderLayout.cosineFactored ? "1" : "0");
     define("HEAD_YUV_EXP_SHADOW", m.head == Head::YuvExpShadow ? "1" : "0");
     define("HAS_OFFSET", hasOffset ? "1" : "0");
+    // Without the offset (the scene turns it off) the light read lands on u' itself: no second fetch.
+    const auto& lightRead = m.decoderLayout.lightRead;
+    define("LIGHT_READ", lightRead && hasOffset ? "1" : "0");
+    if (lightRead)
+        h += fmt::format("#define LIGHT_READ_SCALE {}\n#define LIGHT_READ_MIN_COS {}\n", glslFloat(lightRead->scale),
+                         glslFloat(lightRead->minCos));
     define("OFFSET_ENABLED", general ? "uOffsetEnabled" : "true");
 
     std::string f = h;
@@ -207,13 +213,18 @@ ShaderSources generateShaders(const Material& m, const Shot& shot, const ShaderO
                              "    return r;\n");
         f += textureSetGlsl("uOffset", layout::rgbaTextures(off.texture.channels), "sampleOffsetTexture", "OFFSET_TEXTURES");
         f += glsl::offset;
+        if (lightRead) f += glsl::light_read;
     }
     std::vector<std::string> in = directionInputs(m.decoderLayout);
     const std::vector<std::string> latents = latentInputs("v", m.pyramid.channels);
     in.insert(in.end(), latents.begin(), latents.end());
+    if (lightRead) {
+        const std::vector<std::string> lightLatents = latentInputs("vL", m.pyramid.channels);
+        in.insert(in.end(), lightLatents.begin(), lightLatents.end());
+    }
     std::vector<std::string> outputs;
     for (int k = 0; k < m.decoder.outputs(); ++k) outputs.push_back(fmt::format("y[{}] =", k));
-    f += generateNetwork(m.decoder, "void decoderNetwork(vec3 wi, vec3 wo, vec4 v[LATENT_TEXTURES], out float y[HEAD_OUTPUTS])",
+    f += generateNetwork(m.decoder, "void decoderNetwork(vec3 wi, vec3 wo, vec4 v[LATENT_TEXTURES], vec4 vL[LATENT_TEXTURES], out float y[HEAD_OUTPUTS])",
                          in, outputs);
     f += glsl::decoder;
     f += surfaceGlsl(shot, options);

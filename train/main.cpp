@@ -82,6 +82,14 @@ int main(int argc, char** argv) {
                  "blur the pyramid levels too during the curriculum (sigma / 2^level)");
     app.add_flag("--bake-pyramid-blur", o.bakePyramidBlur,
                  "with --pyramid-curriculum: where the curriculum ends, bake its last blur into the levels instead of dropping it");
+    double lightReadScale = 0.0;
+    float lightReadMinCos = neumip::LightRead{}.minCos;
+    app.add_option("--light-read", lightReadScale,
+                   "the decoder also reads the pyramid on the light's shadow ray, this many times the offset depth along "
+                   "-wi from the offset lookup (0.5: the ray's midpoint in the layer; needs the offset module; 0: off)")
+        ->capture_default_str();
+    app.add_option("--light-read-min-cos", lightReadMinCos, "the light read's shift uses max(cos theta_i, this)")
+        ->capture_default_str()->check(CLI::Range(1e-3, 1.0));
     app.add_flag("--cosine-factored", o.model.decoderLayout.cosineFactored,
                  "the decoder predicts M / cos(theta_i); cos(theta_i) is multiplied back");
     app.add_option("--seed", o.seed, "seed of the initialisation and of the query stream")->capture_default_str();
@@ -121,6 +129,13 @@ int main(int argc, char** argv) {
         neumip::DirectionInput d;
         neumip::layout::parseDirectionInput(name, d);
         o.model.decoderLayout.directions.push_back(d);
+    }
+    if (lightReadScale != 0.0) {
+        if (noOffset) {
+            std::fprintf(stderr, "neumip-train: --light-read follows the offset network's depth (drop --no-offset)\n");
+            return 2;
+        }
+        o.model.decoderLayout.lightRead = neumip::LightRead{float(lightReadScale), lightReadMinCos};
     }
     o.requiredResolution = resolution;
     o.requiredBaseRadius = baseRadius;

@@ -254,6 +254,7 @@ void NeuMipModel::setOffsetFrozen(bool frozen) {
 
 torch::Tensor NeuMipModel::forward(const QueryBatch& q, bool nonNegative) {
     torch::Tensor uv = q.uv;
+    torch::Tensor depth;  // the last step's r, which the light read follows
     auto woxy = q.wo.slice(1, 0, 2);
     if (options_.offset) {
         auto offLevel = torch::clamp_max(q.level, float(options_.offsetLevels - 1)).contiguous();
@@ -261,11 +262,12 @@ torch::Tensor NeuMipModel::forward(const QueryBatch& q, bool nonNegative) {
         const std::vector<torch::Tensor> offsetTexture = offsetLevels();
         for (int step = 0; step < options_.offsetSteps; ++step) {
             auto tOff = trilinearLookup(offsetTexture, uv, offLevel);
-            auto r = runMlp(offsetNetwork_, torch::cat({tOff, woxy}, 1), options_.fusedMlp);
-            uv = (q.uv + r * woxy / cosine).contiguous();
+            depth = runMlp(offsetNetwork_, torch::cat({tOff, woxy}, 1), options_.fusedMlp);
+            uv = (q.uv + depth * woxy / cosine).contiguous();
         }
     }
-    auto v = trilinearLookup(pyramidLevels(pyramidBlurSigma), uv, q.level);
+    const std::vector<torch::Tensor> levels = pyramidLevels(pyramidBlurSigma);
+    auto v = trilinearLookup(levels, uv, q.level);
     std::vector<torch::Tensor> inputs;
     for (DirectionInput d : options_.decoderLayout.directions) {
         if (d == DirectionInput::Wi) inputs.push_back(q.wi.slice(1, 0, 2));
@@ -275,6 +277,15 @@ torch::Tensor NeuMipModel::forward(const QueryBatch& q, bool nonNegative) {
     if (options_.directionScale != 1.0)
         for (auto& input : inputs) input = input * options_.directionScale;
     inputs.push_back(v);
+    if (const auto& light = options_.decoderLayout.lightRead) {
+        // model/light_read.h: u_L = u' - s r ωi.xy / max(ωi.z, c); r = 0 without the offset.
+        torch::Tensor uvLight = uv;
+        if (depth.defined()) {
+            auto cosine = torch::clamp_min(q.wi.slice(1, 2, 3), light->minCos);
+            uvLight = (uv - double(light->scale) * depth * q.wi.slice(1, 0, 2) / cosine).contiguous();
+        }
+        inputs.push_back(trilinearLookup(levels, uvLight, q.level));
+    }
     auto rgb = yuvExpShadow(runMlp(decoder_, torch::cat(inputs, 1), options_.fusedMlp), nonNegative);
     return options_.decoderLayout.cosineFactored ? rgb * q.wi.slice(1, 2, 3) : rgb;
 }

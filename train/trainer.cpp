@@ -160,7 +160,7 @@ std::string runConfig(const TrainOptions& o, const Dataset& d) {
     return fmt::format(
         "dataset={} R={} L={} c={} offset={} c_off={} L_off={} hidden={} offset_hidden={} layers={} offset_layers={} iterations={} batch={} lr={} "
         "final_lr={} decay={} loss={} seed={} blur={}..{} curriculum={} init={} decoder_inputs={} cosine_factored={} "
-        "latent_lr_scale={} pyramid_curriculum={} level_decay={} init_features={} init_feature_scale={} offset_steps={} direction_scale={} min_cos={}{}{}",
+        "latent_lr_scale={} pyramid_curriculum={} level_decay={} init_features={} init_feature_scale={} offset_steps={} direction_scale={} min_cos={}{}{}{}",
         d.folder.string(), m.resolution, m.levels, m.channels, m.offset, m.offsetChannels, m.offsetLevels, m.hidden,
         m.offsetWidth(), m.layers, m.offsetDepth(), o.iterations, o.batch, o.learningRate, o.finalLearningRate, o.decayFraction, lossName(o.loss), o.seed,
         o.blurStart, o.blurEnd, o.curriculumFraction, o.initStddev, decoderInputsName(m.decoderLayout),
@@ -169,7 +169,10 @@ std::string runConfig(const TrainOptions& o, const Dataset& d) {
         // Named only when set, so checkpoints written before the knee existed still resume.
         o.logKnee != 1.0 ? fmt::format(" log_knee={}", o.logKnee) : std::string(),
         o.averageDecay > 0 ? fmt::format(" average_decay={}", o.averageDecay) : std::string(),
-        o.bakePyramidBlur ? std::string(" bake_pyramid_blur=1") : std::string());
+        o.bakePyramidBlur ? std::string(" bake_pyramid_blur=1") : std::string(),
+        m.decoderLayout.lightRead ? fmt::format(" light_read={},{}", m.decoderLayout.lightRead->scale,
+                                                m.decoderLayout.lightRead->minCos)
+                                  : std::string());
 }
 
 // Schedules, as functions of the run's progress f in [0, 1]: the step fraction, or with

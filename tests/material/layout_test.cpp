@@ -45,7 +45,8 @@ TEST(MaterialLayout, Version2RoundTripsInputsAndCosineFactor) {
     const fs::path dir = scratch("v2");
     saveMaterial(makeTestMaterial(o), dir, false);
     const json j = readJson(dir / "material.json");
-    EXPECT_EQ(j["version"], 3);
+    EXPECT_EQ(j["version"], kMaterialVersion);
+    EXPECT_FALSE(j["decoder"].contains("light_read")) << "written only when the layout has one";
     EXPECT_EQ(j["decoder"]["inputs"], json::array({"half", "wi", "wo"}));
     EXPECT_EQ(j["decoder"]["cosine_factored"], true);
     const Material m = loadMaterial(dir);
@@ -58,6 +59,45 @@ TEST(MaterialLayout, Version3RoundTripsOffsetSteps) {
     saveMaterial(makeTestMaterial({.resolution = 16, .levels = 3, .offsetSteps = 2}), dir, false);
     EXPECT_EQ(readJson(dir / "material.json")["offset"]["steps"], 2);
     EXPECT_EQ(loadMaterial(dir).offset->steps, 2);
+}
+
+TEST(MaterialLayout, Version4RoundTripsTheLightRead) {
+    TestMaterialOptions o{.resolution = 16, .levels = 3};
+    o.decoderLayout.lightRead = LightRead{0.75f, 0.25f};
+    const fs::path dir = scratch("v4");
+    saveMaterial(makeTestMaterial(o), dir, false);
+    const json j = readJson(dir / "material.json");
+    EXPECT_EQ(j["version"], 4);
+    EXPECT_EQ(j["decoder"]["light_read"]["scale"], 0.75);
+    EXPECT_EQ(j["decoder"]["light_read"]["min_cos"], 0.25);
+    const Material m = loadMaterial(dir);
+    EXPECT_EQ(m.decoderLayout, o.decoderLayout);
+    EXPECT_EQ(m.decoder.inputs(), 4 + 2 * 7) << "directions, then two lookups of the 7 channels";
+}
+
+TEST(MaterialLayout, RefusesALightReadThatDoesNotFit) {
+    TestMaterialOptions o{.resolution = 16, .levels = 3};
+    o.decoderLayout.lightRead = LightRead{};
+    const fs::path dir = scratch("v4-bad");
+    saveMaterial(makeTestMaterial(o), dir, false);
+    const json good = readJson(dir / "material.json");
+    auto expectRefused = [&](const std::function<void(json&)>& edit, const std::string& field) {
+        json j = good;
+        edit(j);
+        writeJson(dir / "material.json", j);
+        const std::string message = loadError(dir);
+        EXPECT_NE(message.find(field), std::string::npos) << field << ": " << message;
+    };
+    expectRefused([](json& j) { j["version"] = 3; }, "\"decoder.light_read\": unknown key");
+    expectRefused([](json& j) { j["decoder"]["light_read"]["min_cos"] = 0.0; }, "decoder.light_read.min_cos");
+    expectRefused([](json& j) { j["decoder"]["light_read"]["scale"] = 0.0; }, "decoder.light_read.scale");
+    expectRefused([](json& j) { j["decoder"]["light_read"]["steps"] = 2; }, "\"decoder.light_read.steps\": unknown key");
+    // The decoder's first layer must take both lookups.
+    expectRefused([](json& j) { j["decoder"].erase("light_read"); }, "decoder.network[0].weight");
+    // Without the offset module there is no depth to follow.
+    TestMaterialOptions noOffset = o;
+    noOffset.offset = false;
+    EXPECT_THROW(saveMaterial(makeTestMaterial(noOffset), scratch("v4-no-offset"), false), MaterialError);
 }
 
 TEST(MaterialLayout, Version2MeansOneOffsetStep) {
@@ -106,7 +146,7 @@ TEST(MaterialLayout, RefusesWhatDoesNotFit) {
     expectRefused([](json& j) { j["decoder"]["inputs"] = json::array(); }, "decoder.inputs");
     expectRefused([](json& j) { j["decoder"]["cosine_factored"] = "yes"; }, "decoder.cosine_factored");
     expectRefused([](json& j) { j["decoder"].erase("cosine_factored"); }, "decoder.cosine_factored");
-    expectRefused([](json& j) { j["version"] = 4; }, "\"version\"");
+    expectRefused([](json& j) { j["version"] = kMaterialVersion + 1; }, "\"version\"");
     expectRefused([](json& j) { j["offset"]["steps"] = 0; }, "offset.steps");
     expectRefused([](json& j) { j["offset"]["steps"] = kMaxOffsetSteps + 1; }, "offset.steps");
     expectRefused([](json& j) { j["offset"].erase("steps"); }, "offset.steps");

@@ -137,6 +137,24 @@ TEST(GlVsCpu, OffsetStepsMatch) {
     });
 }
 
+TEST(GlVsCpu, LightReadMatches) {
+    // A version-4 decoder that also reads the pyramid on the shadow ray, after two offset steps:
+    // grazing lights, where the read lands farthest from u' (and where max(ωi.z, 0.2) clamps),
+    // the offset off (the read lands on u' itself), and a coarse level.
+    TestMaterialOptions o;
+    o.offsetSteps = 2;
+    o.decoderLayout.directions = {DirectionInput::Wi, DirectionInput::Wo, DirectionInput::Half};
+    o.decoderLayout.cosineFactored = true;
+    o.decoderLayout.lightRead = LightRead{0.5f, 0.2f};
+    const Material m = loadedTestMaterial(o, "light-read");
+    ASSERT_TRUE(m.decoderLayout.lightRead);
+    const float brightest = expectFlatShotsMatch(m, {
+        {{0.3f, 0.2f}, {0.0f, 0.0f}, 0.0f}, {{-0.95f, 0.1f}, {0.4f, -0.3f}, 0.0f}, {{0.0f, 0.99f}, {-0.6f, 0.5f}, 1.5f},
+        {{0.7f, -0.7f}, {0.3f, 0.3f}, 0.0f, false}, {{0.5f, 0.5f}, {0.1f, 0.1f}, 3.0f},
+    });
+    EXPECT_GT(brightest, 0.05f) << "the comparison needs lit pixels";
+}
+
 TEST(GlVsCpu, ShippedTrainedMaterialsMatchInTextureSpace) {
     namespace fs = std::filesystem;
     int checked = 0;

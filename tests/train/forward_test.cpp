@@ -111,6 +111,16 @@ TEST(TrainerForward, EqualsPlainEvaluationWithHalfVectorAndFactoredCosine) {
     compareAtRandomQueries(makeTestMaterial(o));
 }
 
+TEST(TrainerForward, EqualsPlainEvaluationWithLightRead) {
+    // The decoder's second lookup on the shadow ray follows the last of two offset steps' depth.
+    TestMaterialOptions o = smallMaterialOptions(8);
+    o.offsetSteps = 2;
+    o.decoderLayout.directions = {DirectionInput::Wi, DirectionInput::Wo, DirectionInput::Half};
+    o.decoderLayout.cosineFactored = true;
+    o.decoderLayout.lightRead = LightRead{0.5f, 0.2f};
+    compareAtRandomQueries(makeTestMaterial(o));
+}
+
 TEST(TrainerForward, EqualsPlainEvaluationWithNetworksOfDifferentDepths) {
     // --layers and --offset-layers apart: a 3-layer decoder beside a 4-layer offset network.
     TestMaterialOptions o = smallMaterialOptions(9);
