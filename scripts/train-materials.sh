@@ -58,8 +58,14 @@ declare -A DATASET=([cliff]=cliff_q_k256 [specular]=specular_qm_k256 [wool]=wool
 # files (19.67 against 19.44, 21.96 against 21.78 dB); cliff's retrain with it did not (25.81
 # against 25.82, its plane views -0.27 dB) nor wool's (26.06 against 26.64), so they drop the blur.
 BAKE=--bake-pyramid-blur
-declare -A EXTRA=([cliff]="$RECIPE --offset-steps 2" [specular]="$RECIPE --offset-steps 2 $BAKE" [wool]="$RECIPE --offset-steps 2"
-                  [wool_twisted]="$RECIPE $BAKE" [wool_twisted_nooffset]="$RECIPE --no-offset $BAKE" [cobbles]="$RECIPE")
+# cliff, cobbles, wool and wool_twisted read the pyramid a second time on the shadow ray
+# (--light-read 0.5: docs/training.md, "The light read"): held-out level 0 +0.15, -0.04, +0.17 and
+# +0.41 dB, the report's plane views +0.43 to +0.51 dB, its 12° lights +1 to +2.6 dB. The twin has
+# no offset to follow; specular's A/B with it lost
+# 0.82 dB at level 0.
+LIGHT="--light-read 0.5"
+declare -A EXTRA=([cliff]="$RECIPE --offset-steps 2 $LIGHT" [specular]="$RECIPE --offset-steps 2 $BAKE" [wool]="$RECIPE --offset-steps 2 $LIGHT"
+                  [wool_twisted]="$RECIPE $BAKE $LIGHT" [wool_twisted_nooffset]="$RECIPE --no-offset $BAKE" [cobbles]="$RECIPE $LIGHT")
 # cliff, wool_twisted, its twin and cobbles have a 48-wide decoder (the offset network stays 16
 # wide; docs/training.md, "Decoder width 48" and "Shipped materials"): in the A/B cliff and
 # wool_twisted gained 0.43 / 0.46 dB at level 0, and the retrains beat the 32-wide files on the

@@ -7,6 +7,7 @@
 
 #include "material/material.h"
 #include "train/bench.h"
+#include "train/shell_quote.h"
 #include "train/trainer.h"
 
 int main(int argc, char** argv) {
@@ -141,8 +142,7 @@ int main(int argc, char** argv) {
     o.requiredBaseRadius = baseRadius;
     for (int k = 0; k < argc; ++k) {
         const std::string arg = argv[k];
-        const bool quote = arg.empty() || arg.find_first_of(" \t'\"()") != std::string::npos;
-        o.commandLine += (k ? " " : "") + (quote ? "'" + arg + "'" : arg);
+        o.commandLine += (k ? " " : "") + neumip::train::shellQuoted(arg);
     }
     try {
         if (bench) {

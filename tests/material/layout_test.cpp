@@ -38,6 +38,17 @@ std::string loadError(const fs::path& folder) {
     return "";
 }
 
+// Writes `good` changed by `edit` as DIR/material.json and expects the load to be refused with a
+// message naming the file and `field`.
+void expectRefused(const fs::path& dir, const json& good, const std::function<void(json&)>& edit, const std::string& field) {
+    json j = good;
+    edit(j);
+    writeJson(dir / "material.json", j);
+    const std::string message = loadError(dir);
+    EXPECT_NE(message.find((dir / "material.json").string()), std::string::npos) << message;
+    EXPECT_NE(message.find(field), std::string::npos) << field << ": " << message;
+}
+
 TEST(MaterialLayout, Version2RoundTripsInputsAndCosineFactor) {
     TestMaterialOptions o{.resolution = 16, .levels = 3};
     o.decoderLayout.directions = {DirectionInput::Half, DirectionInput::Wi, DirectionInput::Wo};
@@ -81,19 +92,13 @@ TEST(MaterialLayout, RefusesALightReadThatDoesNotFit) {
     const fs::path dir = scratch("v4-bad");
     saveMaterial(makeTestMaterial(o), dir, false);
     const json good = readJson(dir / "material.json");
-    auto expectRefused = [&](const std::function<void(json&)>& edit, const std::string& field) {
-        json j = good;
-        edit(j);
-        writeJson(dir / "material.json", j);
-        const std::string message = loadError(dir);
-        EXPECT_NE(message.find(field), std::string::npos) << field << ": " << message;
-    };
-    expectRefused([](json& j) { j["version"] = 3; }, "\"decoder.light_read\": unknown key");
-    expectRefused([](json& j) { j["decoder"]["light_read"]["min_cos"] = 0.0; }, "decoder.light_read.min_cos");
-    expectRefused([](json& j) { j["decoder"]["light_read"]["scale"] = 0.0; }, "decoder.light_read.scale");
-    expectRefused([](json& j) { j["decoder"]["light_read"]["steps"] = 2; }, "\"decoder.light_read.steps\": unknown key");
+    auto refused = [&](const std::function<void(json&)>& edit, const std::string& field) { expectRefused(dir, good, edit, field); };
+    refused([](json& j) { j["version"] = 3; }, "\"decoder.light_read\": unknown key");
+    refused([](json& j) { j["decoder"]["light_read"]["min_cos"] = 0.0; }, "decoder.light_read.min_cos");
+    refused([](json& j) { j["decoder"]["light_read"]["scale"] = 0.0; }, "decoder.light_read.scale");
+    refused([](json& j) { j["decoder"]["light_read"]["steps"] = 2; }, "\"decoder.light_read.steps\": unknown key");
     // The decoder's first layer must take both lookups.
-    expectRefused([](json& j) { j["decoder"].erase("light_read"); }, "decoder.network[0].weight");
+    refused([](json& j) { j["decoder"].erase("light_read"); }, "decoder.network[0].weight");
     // Without the offset module there is no depth to follow.
     TestMaterialOptions noOffset = o;
     noOffset.offset = false;
@@ -129,28 +134,21 @@ TEST(MaterialLayout, RefusesWhatDoesNotFit) {
     const fs::path dir = scratch("bad");
     saveMaterial(makeTestMaterial({.resolution = 16, .levels = 3}), dir, false);
     const json good = readJson(dir / "material.json");
-    auto expectRefused = [&](const std::function<void(json&)>& edit, const std::string& field) {
-        json j = good;
-        edit(j);
-        writeJson(dir / "material.json", j);
-        const std::string message = loadError(dir);
-        EXPECT_NE(message.find((dir / "material.json").string()), std::string::npos) << message;
-        EXPECT_NE(message.find(field), std::string::npos) << field << ": " << message;
-    };
-    expectRefused([](json& j) { j["colour"] = 1; }, "\"colour\": unknown key");
-    expectRefused([](json& j) { j["decoder"]["input"] = json::array({"wi"}); }, "\"decoder.input\": unknown key");
-    expectRefused([](json& j) { j["pyramid"]["mips"] = 3; }, "\"pyramid.mips\": unknown key");
-    expectRefused([](json& j) { j["offset"]["mincos"] = 0.6; }, "\"offset.mincos\": unknown key");
-    expectRefused([](json& j) { j["decoder"]["inputs"] = json::array({"wi", "view"}); }, "decoder.inputs[1]");
-    expectRefused([](json& j) { j["decoder"]["inputs"] = json::array({"wi"}); }, "decoder.network[0].weight");
-    expectRefused([](json& j) { j["decoder"]["inputs"] = json::array(); }, "decoder.inputs");
-    expectRefused([](json& j) { j["decoder"]["cosine_factored"] = "yes"; }, "decoder.cosine_factored");
-    expectRefused([](json& j) { j["decoder"].erase("cosine_factored"); }, "decoder.cosine_factored");
-    expectRefused([](json& j) { j["version"] = kMaterialVersion + 1; }, "\"version\"");
-    expectRefused([](json& j) { j["offset"]["steps"] = 0; }, "offset.steps");
-    expectRefused([](json& j) { j["offset"]["steps"] = kMaxOffsetSteps + 1; }, "offset.steps");
-    expectRefused([](json& j) { j["offset"].erase("steps"); }, "offset.steps");
-    expectRefused([](json& j) { j["version"] = 2; }, "\"offset.steps\": unknown key");
+    auto refused = [&](const std::function<void(json&)>& edit, const std::string& field) { expectRefused(dir, good, edit, field); };
+    refused([](json& j) { j["colour"] = 1; }, "\"colour\": unknown key");
+    refused([](json& j) { j["decoder"]["input"] = json::array({"wi"}); }, "\"decoder.input\": unknown key");
+    refused([](json& j) { j["pyramid"]["mips"] = 3; }, "\"pyramid.mips\": unknown key");
+    refused([](json& j) { j["offset"]["mincos"] = 0.6; }, "\"offset.mincos\": unknown key");
+    refused([](json& j) { j["decoder"]["inputs"] = json::array({"wi", "view"}); }, "decoder.inputs[1]");
+    refused([](json& j) { j["decoder"]["inputs"] = json::array({"wi"}); }, "decoder.network[0].weight");
+    refused([](json& j) { j["decoder"]["inputs"] = json::array(); }, "decoder.inputs");
+    refused([](json& j) { j["decoder"]["cosine_factored"] = "yes"; }, "decoder.cosine_factored");
+    refused([](json& j) { j["decoder"].erase("cosine_factored"); }, "decoder.cosine_factored");
+    refused([](json& j) { j["version"] = kMaterialVersion + 1; }, "\"version\"");
+    refused([](json& j) { j["offset"]["steps"] = 0; }, "offset.steps");
+    refused([](json& j) { j["offset"]["steps"] = kMaxOffsetSteps + 1; }, "offset.steps");
+    refused([](json& j) { j["offset"].erase("steps"); }, "offset.steps");
+    refused([](json& j) { j["version"] = 2; }, "\"offset.steps\": unknown key");
 }
 
 }  // namespace
