@@ -20,10 +20,11 @@ int main(int argc, char** argv) {
                 std::printf("%s: no offset module\n", argv[a]);
                 continue;
             }
-            // 2000 queries: uv on a 47 x 43 grid, views from 11° to 70° off the normal at many azimuths.
-            int negative = 0, count = 0;
+            // uv on a 47 x 43 grid, views from 11° to 70° off the normal at many azimuths.
+            constexpr int kQueries = 2000;
+            int negative = 0;
             double sum = 0.0;
-            for (int k = 0; k < 2000; ++k) {
+            for (int k = 0; k < kQueries; ++k) {
                 const glm::vec2 uv((k % 47 + 0.3f) / 47.0f, (k / 47 + 0.7f) / 43.0f);
                 const float theta = 0.2f + 1.1f * float((k * 7) % 13) / 13.0f, phi = 2.4f * float(k);
                 const glm::vec3 wo(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
@@ -31,9 +32,8 @@ int main(int argc, char** argv) {
                 neumip::offsetUv(*m.offset, uv, 0.0f, wo, &r);
                 negative += r < 0.0f;
                 sum += r;
-                ++count;
             }
-            std::printf("%s: r < 0 in %d of %d queries, mean r %.4f periods\n", argv[a], negative, count, sum / count);
+            std::printf("%s: r < 0 in %d of %d queries, mean r %.4f periods\n", argv[a], negative, kQueries, sum / kQueries);
         } catch (const std::exception& e) {
             std::fprintf(stderr, "neumip-offset-depth: %s\n", e.what());
             return 1;

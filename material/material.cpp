@@ -196,11 +196,10 @@ Material loadMaterial(const fs::path& folder) {
             m.decoderLayout.directions.push_back(d);
         }
         m.decoderLayout.cosineFactored = decoder["cosine_factored"].boolean();
-        if (version >= 4) {
-            if (auto light = decoder.find("light_read"); light && !light->isNull()) {
-                light->onlyKeys({"scale", "min_cos"});
-                m.decoderLayout.lightRead = LightRead{float((*light)["scale"].number()), float((*light)["min_cos"].number())};
-            }
+        // Present only in version 4 and later: onlyKeys above refuses it in older files.
+        if (auto light = decoder.find("light_read"); light && !light->isNull()) {
+            light->onlyKeys({"scale", "min_cos"});
+            m.decoderLayout.lightRead = LightRead{float((*light)["scale"].number()), float((*light)["min_cos"].number())};
         }
     }
     if (j.contains("training")) m.training = j["training"];

@@ -189,10 +189,12 @@ ShaderSources generateShaders(const Material& m, const Shot& shot, const ShaderO
     define("COSINE_FACTORED", m.decoderLayout.cosineFactored ? "1" : "0");
     define("HEAD_YUV_EXP_SHADOW", m.head == Head::YuvExpShadow ? "1" : "0");
     define("HAS_OFFSET", hasOffset ? "1" : "0");
-    // Without the offset (the scene turns it off) the light read lands on u' itself: no second fetch.
+    // Without the offset (the scene turns it off) the light read lands on u' itself: no second
+    // fetch, and the decoder takes the first lookup's latents for its light-read inputs.
     const auto& lightRead = m.decoderLayout.lightRead;
-    define("LIGHT_READ", lightRead && hasOffset ? "1" : "0");
-    if (lightRead)
+    const bool lightReadFetch = lightRead && hasOffset;
+    define("LIGHT_READ", lightReadFetch ? "1" : "0");
+    if (lightReadFetch)
         h += fmt::format("#define LIGHT_READ_SCALE {}\n#define LIGHT_READ_MIN_COS {}\n", glslFloat(lightRead->scale),
                          glslFloat(lightRead->minCos));
     define("OFFSET_ENABLED", general ? "uOffsetEnabled" : "true");
@@ -213,7 +215,7 @@ ShaderSources generateShaders(const Material& m, const Shot& shot, const ShaderO
                              "    return r;\n");
         f += textureSetGlsl("uOffset", layout::rgbaTextures(off.texture.channels), "sampleOffsetTexture", "OFFSET_TEXTURES");
         f += glsl::offset;
-        if (lightRead) f += glsl::light_read;
+        if (lightReadFetch) f += glsl::light_read;
     }
     std::vector<std::string> in = directionInputs(m.decoderLayout);
     const std::vector<std::string> latents = latentInputs("v", m.pyramid.channels);
