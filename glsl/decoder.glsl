@@ -11,8 +11,8 @@ vec3 applyHead(float y[HEAD_OUTPUTS], bool shadow) {
 #endif
 }
 
-// `lightLatent`: the light read's lookup; the network reads it only when LIGHT_READ is 1.
-vec3 decode(vec3 wi, vec3 wo, vec4 latent[LATENT_TEXTURES], vec4 lightLatent[LATENT_TEXTURES], bool shadow) {
+// `lightLatent`: the light reads' lookups; a network without the light read does not read them.
+vec3 decode(vec3 wi, vec3 wo, vec4 latent[LATENT_TEXTURES], vec4 lightLatent[LIGHT_READS * LATENT_TEXTURES], bool shadow) {
     float y[HEAD_OUTPUTS];
     decoderNetwork(wi, wo, latent, lightLatent, y);
     vec3 rgb = applyHead(y, shadow);

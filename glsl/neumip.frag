@@ -35,12 +35,16 @@ void main() {
     float value = latent[LATENT_CHANNEL / 4][LATENT_CHANNEL % 4];
     fragColor = vec4(vec3(clamp(0.5 + 0.5 * value, 0.0, 1.0)), 1.0);
 #else
+    vec4 lightLatent[LIGHT_READS * LATENT_TEXTURES];  // read k's texture t at k * LATENT_TEXTURES + t
+    for (int k = 0; k < LIGHT_READS; ++k) {
 #if LIGHT_READ
-    vec4 lightLatent[LATENT_TEXTURES];
-    samplePyramid(lightReadUv(lookup, depth, p.wi), p.level, lightLatent);
+        vec4 read[LATENT_TEXTURES];
+        samplePyramid(lightReadUv(kLightReadScales[k], lookup, depth, p.wi), p.level, read);
 #else
-    vec4 lightLatent[LATENT_TEXTURES] = latent;  // not read by the network
+        vec4 read[LATENT_TEXTURES] = latent;  // lands on u' itself (or is not read by the network)
 #endif
+        for (int t = 0; t < LATENT_TEXTURES; ++t) lightLatent[k * LATENT_TEXTURES + t] = read[t];
+    }
     vec3 rgb = decode(p.wi, p.wo, latent, lightLatent, SHADOW_ENABLED) * p.irradianceScale;
     fragColor = vec4(finiteOrZero(rgb), 1.0);
 #endif

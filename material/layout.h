@@ -19,13 +19,14 @@ enum class Head { YuvExpShadow, Rgb };
 // frame. Wi, Wo: ωi, ωo. Half: the half vector normalize(ωi + ωo).
 enum class DirectionInput { Wi, Wo, Half };
 
-// The light read (version 4 files, docs/conventions.md "The light read"): the decoder also reads the pyramid on the
-// shadow ray of the visible point, u_L = u' - scale r (ωi.x, ωi.y) / max(ωi.z, minCos), where u'
-// is the offset lookup and r the offset network's depth of its last step (r < 0 below the top of
-// the layer, so scale 1 is where the ray leaves the layer and 0.5 its midpoint). One lookup cannot
-// see a shadow cast from far along ωi; this second one gives the decoder the latents there.
+// The light read (docs/conventions.md "The light read"): the decoder also reads the pyramid on
+// the shadow ray of the visible point, at u_L = u' - s r (ωi.x, ωi.y) / max(ωi.z, minCos) for each
+// scale s, where u' is the offset lookup and r the offset network's depth of its last step (r < 0
+// below the top of the layer, so s = 1 is where the ray leaves the layer and 0.5 its midpoint). One
+// lookup cannot see a shadow cast from far along ωi; these give the decoder the latents there.
+// Version 4 files hold one scale; version 5 files a list.
 struct LightRead {
-    float scale = 0.5f;
+    std::vector<float> scales{0.5f};
     float minCos = 0.2f;
     bool operator==(const LightRead&) const = default;
 };
@@ -37,11 +38,12 @@ struct DecoderLayout {
     // true: the head gives M / cos θi and every evaluator multiplies cos θi back, so M vanishes
     // continuously at the horizon (NEUMIP.md §1).
     bool cosineFactored = false;
-    // Its latents follow the first lookup's (needs the offset module).
+    // Its latents follow the first lookup's, one read after the other (needs the offset module).
     std::optional<LightRead> lightRead;
 
     int directionValues() const { return 2 * int(directions.size()); }
-    int latentReads() const { return lightRead ? 2 : 1; }
+    int lightReads() const { return lightRead ? int(lightRead->scales.size()) : 0; }
+    int latentReads() const { return 1 + lightReads(); }
     int inputs(int latentChannels) const { return directionValues() + latentReads() * latentChannels; }
     bool operator==(const DecoderLayout&) const = default;
 };
@@ -61,6 +63,8 @@ inline constexpr float kShadowFloor = 0.1f;
 inline constexpr float kMaxLogRadiance = 20.0f;
 // Latent channels a texture may have (evaluators keep them in fixed arrays of this size).
 inline constexpr int kMaxLatentChannels = 16;
+// Light reads a decoder may make (evaluators keep their latents in fixed arrays).
+inline constexpr int kMaxLightReads = 4;
 // The offset network reads [T_off(u), ωo.x, ωo.y] and gives the ray depth r.
 inline constexpr int kOffsetDirectionValues = 2;
 inline constexpr int kOffsetOutputs = 1;

@@ -106,15 +106,19 @@ void validateMaterial(const Material& m, const std::string& where) {
         fail("pyramid.channels", fmt::format("{} is not in 1..{}", c, layout::kMaxLatentChannels));
     const int directions = m.decoderLayout.directionValues();
     if (directions == 0) fail("decoder.inputs", "names no direction");
+    // Checked before the input count, which depends on the number of reads.
+    if (const auto& light = m.decoderLayout.lightRead) {
+        if (!m.offset) fail("decoder.light_read", "needs the offset module (it follows the offset network's depth)");
+        if (light->scales.empty() || int(light->scales.size()) > layout::kMaxLightReads)
+            fail("decoder.light_read.scales", fmt::format("must hold 1..{} scales", layout::kMaxLightReads));
+        for (float scale : light->scales)
+            if (!(std::isfinite(scale) && scale != 0.0f)) fail("decoder.light_read.scales", "each must be a finite non-zero number");
+        if (!(light->minCos > 0.0f && light->minCos <= 1.0f)) fail("decoder.light_read.min_cos", "must be in (0, 1]");
+    }
     if (m.decoder.inputs() != m.decoderLayout.inputs(c))
         fail("decoder.network[0].weight",
              fmt::format("takes {} inputs, the decoder needs {} direction values + {} x {} channels = {}", m.decoder.inputs(),
                          directions, m.decoderLayout.latentReads(), c, m.decoderLayout.inputs(c)));
-    if (const auto& light = m.decoderLayout.lightRead) {
-        if (!m.offset) fail("decoder.light_read", "needs the offset module (it follows the offset network's depth)");
-        if (!(std::isfinite(light->scale) && light->scale != 0.0f)) fail("decoder.light_read.scale", "must be a finite non-zero number");
-        if (!(light->minCos > 0.0f && light->minCos <= 1.0f)) fail("decoder.light_read.min_cos", "must be in (0, 1]");
-    }
     if (m.decoder.outputs() != layout::headOutputs(m.head))
         fail("decoder.network", fmt::format("gives {} outputs, head \"{}\" needs {}", m.decoder.outputs(),
                                             layout::headName(m.head), layout::headOutputs(m.head)));
@@ -196,10 +200,20 @@ Material loadMaterial(const fs::path& folder) {
             m.decoderLayout.directions.push_back(d);
         }
         m.decoderLayout.cosineFactored = decoder["cosine_factored"].boolean();
-        // Present only in version 4 and later: onlyKeys above refuses it in older files.
+        // Present only in version 4 and later: onlyKeys above refuses it in older files. Version 4
+        // holds one scale, version 5 a list.
         if (auto light = decoder.find("light_read"); light && !light->isNull()) {
-            light->onlyKeys({"scale", "min_cos"});
-            m.decoderLayout.lightRead = LightRead{float((*light)["scale"].number()), float((*light)["min_cos"].number())};
+            LightRead read;
+            read.scales.clear();
+            if (version == 4) {
+                light->onlyKeys({"scale", "min_cos"});
+                read.scales.push_back(float((*light)["scale"].number()));
+            } else {
+                light->onlyKeys({"scales", "min_cos"});
+                read.scales = (*light)["scales"].numbers();
+            }
+            read.minCos = float((*light)["min_cos"].number());
+            m.decoderLayout.lightRead = read;
         }
     }
     if (j.contains("training")) m.training = j["training"];
@@ -245,7 +259,7 @@ void saveMaterial(const Material& m, const fs::path& folder, bool half) {
                     {"inputs", inputs},
                     {"cosine_factored", m.decoderLayout.cosineFactored}};
     if (const auto& light = m.decoderLayout.lightRead)
-        j["decoder"]["light_read"] = {{"scale", light->scale}, {"min_cos", light->minCos}};
+        j["decoder"]["light_read"] = {{"scales", light->scales}, {"min_cos", light->minCos}};
     if (!m.training.is_null()) j["training"] = m.training;
     std::ofstream(folder / "material.json") << j.dump(1) << "\n";
 }

@@ -15,8 +15,9 @@ namespace neumip {
 
 // Version 2 adds decoder.inputs and decoder.cosine_factored; version 1 files mean
 // ["wi", "wo"] and false, and still load. Version 3 adds offset.steps; older files mean 1.
-// Version 4 adds the optional decoder.light_read; older files have none.
-inline constexpr int kMaterialVersion = 4;
+// Version 4 adds the optional decoder.light_read (one scale); older files have none. Version 5
+// gives the light read a list of scales.
+inline constexpr int kMaterialVersion = 5;
 inline constexpr int kMaxOffsetSteps = 8;
 
 struct MaterialError : std::runtime_error {

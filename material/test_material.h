@@ -18,7 +18,7 @@ struct TestMaterialOptions {
     int offsetHiddenLayers = 0; // hidden layers of the offset network; 0: `hiddenLayers`
     int offsetSteps = 1;  // fixed-point steps of the offset (OffsetModule::steps)
     uint32_t seed = 1;
-    DecoderLayout decoderLayout;  // the decoder's direction inputs and cosine factor
+    DecoderLayout decoderLayout{};  // the decoder's direction inputs and cosine factor
 };
 
 // Latents are smooth periodic patterns (sums of sines with integer frequencies, so they tile)

@@ -24,10 +24,12 @@ glm::vec3 evaluateAtLevel(const Material& m, glm::vec2 uv, float level, glm::vec
         const float offsetLevel = std::clamp(level, 0.0f, float(m.offset->texture.levelCount() - 1));
         lookup = offsetUv(*m.offset, uv, offsetLevel, wo, &depth);
     }
-    float latent[2 * layout::kMaxLatentChannels];
+    float latent[(1 + layout::kMaxLightReads) * layout::kMaxLatentChannels];
     samplePyramid(m.pyramid, lookup, level, latent);
     if (const auto& light = m.decoderLayout.lightRead)
-        samplePyramid(m.pyramid, lightReadUv(*light, lookup, depth, wi), level, latent + m.pyramid.channels);
+        for (size_t k = 0; k < light->scales.size(); ++k)
+            samplePyramid(m.pyramid, lightReadUv(light->scales[k], light->minCos, lookup, depth, wi), level,
+                          latent + (k + 1) * m.pyramid.channels);
     return finiteOrZero(decode(m, latent, wi, wo, options.shadow));
 }
 

@@ -59,7 +59,8 @@ MaterialIdentity identifyMaterial(const Material& m) {
     h.add(int(m.decoderLayout.cosineFactored));
     h.add(int(m.decoderLayout.lightRead.has_value()));
     if (const auto& light = m.decoderLayout.lightRead) {
-        h.add(light->scale);
+        h.add(int(light->scales.size()));
+        for (float scale : light->scales) h.add(scale);
         h.add(light->minCos);
     }
     h.add(m.decoder);

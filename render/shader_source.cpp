@@ -72,10 +72,10 @@ std::string modelConstantsGlsl() {
 
 }  // namespace
 
-std::vector<std::string> latentInputs(const std::string& array, int channels) {
+std::vector<std::string> latentInputs(const std::string& array, int channels, int firstTexture) {
     std::vector<std::string> names;
     for (int c = 0; c < channels; ++c)
-        names.push_back(fmt::format("{}[{}].{}", array, c / layout::kChannelsPerTexture,
+        names.push_back(fmt::format("{}[{}].{}", array, firstTexture + c / layout::kChannelsPerTexture,
                                     "xyzw"[c % layout::kChannelsPerTexture]));
     return names;
 }
@@ -189,14 +189,14 @@ ShaderSources generateShaders(const Material& m, const Shot& shot, const ShaderO
     define("COSINE_FACTORED", m.decoderLayout.cosineFactored ? "1" : "0");
     define("HEAD_YUV_EXP_SHADOW", m.head == Head::YuvExpShadow ? "1" : "0");
     define("HAS_OFFSET", hasOffset ? "1" : "0");
-    // Without the offset (the scene turns it off) the light read lands on u' itself: no second
-    // fetch, and the decoder takes the first lookup's latents for its light-read inputs.
+    // Without the offset (the scene turns it off) every light read lands on u' itself: no more
+    // fetches, and the decoder takes the first lookup's latents for its light-read inputs.
     const auto& lightRead = m.decoderLayout.lightRead;
+    const int lightReads = m.decoderLayout.lightReads();
     const bool lightReadFetch = lightRead && hasOffset;
     define("LIGHT_READ", lightReadFetch ? "1" : "0");
-    if (lightReadFetch)
-        h += fmt::format("#define LIGHT_READ_SCALE {}\n#define LIGHT_READ_MIN_COS {}\n", glslFloat(lightRead->scale),
-                         glslFloat(lightRead->minCos));
+    define("LIGHT_READS", std::to_string(std::max(lightReads, 1)));  // an array size: at least 1
+    if (lightReadFetch) define("LIGHT_READ_MIN_COS", glslFloat(lightRead->minCos));
     define("OFFSET_ENABLED", general ? "uOffsetEnabled" : "true");
 
     std::string f = h;
@@ -215,18 +215,23 @@ ShaderSources generateShaders(const Material& m, const Shot& shot, const ShaderO
                              "    return r;\n");
         f += textureSetGlsl("uOffset", layout::rgbaTextures(off.texture.channels), "sampleOffsetTexture", "OFFSET_TEXTURES");
         f += glsl::offset;
-        if (lightReadFetch) f += glsl::light_read;
+        if (lightReadFetch) {
+            std::string scales;
+            for (float scale : lightRead->scales) scales += (scales.empty() ? "" : ", ") + glslFloat(scale);
+            f += fmt::format("const float kLightReadScales[LIGHT_READS] = float[]({});\n", scales);
+            f += glsl::light_read;
+        }
     }
     std::vector<std::string> in = directionInputs(m.decoderLayout);
     const std::vector<std::string> latents = latentInputs("v", m.pyramid.channels);
     in.insert(in.end(), latents.begin(), latents.end());
-    if (lightRead) {
-        const std::vector<std::string> lightLatents = latentInputs("vL", m.pyramid.channels);
+    for (int k = 0; k < lightReads; ++k) {
+        const std::vector<std::string> lightLatents = latentInputs("vL", m.pyramid.channels, k * layout::rgbaTextures(m.pyramid.channels));
         in.insert(in.end(), lightLatents.begin(), lightLatents.end());
     }
     std::vector<std::string> outputs;
     for (int k = 0; k < m.decoder.outputs(); ++k) outputs.push_back(fmt::format("y[{}] =", k));
-    f += generateNetwork(m.decoder, "void decoderNetwork(vec3 wi, vec3 wo, vec4 v[LATENT_TEXTURES], vec4 vL[LATENT_TEXTURES], out float y[HEAD_OUTPUTS])",
+    f += generateNetwork(m.decoder, "void decoderNetwork(vec3 wi, vec3 wo, vec4 v[LATENT_TEXTURES], vec4 vL[LIGHT_READS * LATENT_TEXTURES], out float y[HEAD_OUTPUTS])",
                          in, outputs);
     f += glsl::decoder;
     f += surfaceGlsl(shot, options);

@@ -62,11 +62,11 @@ std::string glslFloat(float value);
 
 // Pieces the generators build with, for other GLSL that must read the model the same way (the
 // bench's bare network pass): the model's constants and glsl/guards.glsl; the GLSL expressions of
-// `channels` latents packed four per vec4 in `array`; of the decoder's direction inputs in the
+// `channels` latents packed four per vec4 in `array`, from its element `firstTexture` on; of the decoder's direction inputs in the
 // layout's order (from vec3 wi, wo); samplers prefix0.. and `function`(uv, level, out vec4
 // v[arraySize]) with one textureLod per RGBA texture.
 std::string guardsGlsl();
-std::vector<std::string> latentInputs(const std::string& array, int channels);
+std::vector<std::string> latentInputs(const std::string& array, int channels, int firstTexture = 0);
 std::vector<std::string> directionInputs(const DecoderLayout& layout);
 std::string textureSetGlsl(const std::string& prefix, int textures, const std::string& function, const std::string& arraySize);
 

@@ -143,6 +143,11 @@ if grep -q -- '--pyramid-curriculum' <<<"$HELP"; then TRAIN_ARGS+=(--pyramid-cur
 if grep -q -- '--level-decay' <<<"$HELP"; then TRAIN_ARGS+=(--level-decay 1); fi
 if grep -q -- '--offset-hidden' <<<"$HELP"; then TRAIN_ARGS+=(--offset-hidden 16); fi
 TRAIN_ARGS+=(--hidden 32)  # the shipped decoder width (docs/training.md, "Network width")
+# The half vector as a third decoder input, as every shipped material has it (docs/training.md,
+# "Half vector, measured again"), and the light read of the shipped materials that are not glossy
+# ("The light read": the glossy specular lost with it, so a mirror-sampled source goes without).
+if grep -q -- '--decoder-inputs' <<<"$HELP"; then TRAIN_ARGS+=(--decoder-inputs wi wo half); fi
+if grep -q -- '--light-read' <<<"$HELP" && [ "$MIRROR" = 0 ]; then TRAIN_ARGS+=(--light-read 0.5); fi
 DESCRIPTION=$("$PY" -c 'import json, sys; print(json.load(open(sys.argv[1])).get("description", ""))' "$SOURCE")
 [ -n "$DESCRIPTION" ] && TRAIN_ARGS+=(--description "$DESCRIPTION")
 echo "== training: $DATASET -> $MATERIAL ($MINUTES min budget)"

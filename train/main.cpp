@@ -1,4 +1,5 @@
 // neumip-train: fits a NeuMIP material to a reference dataset (docs/training.md).
+#include <cmath>
 #include <cstdio>
 #include <exception>
 
@@ -83,12 +84,13 @@ int main(int argc, char** argv) {
                  "blur the pyramid levels too during the curriculum (sigma / 2^level)");
     app.add_flag("--bake-pyramid-blur", o.bakePyramidBlur,
                  "with --pyramid-curriculum: where the curriculum ends, bake its last blur into the levels instead of dropping it");
-    double lightReadScale = 0.0;
+    std::vector<float> lightReadScales;
     float lightReadMinCos = neumip::LightRead{}.minCos;
-    app.add_option("--light-read", lightReadScale,
-                   "the decoder also reads the pyramid on the light's shadow ray, this many times the offset depth along "
-                   "-wi from the offset lookup (0.5: the ray's midpoint in the layer; needs the offset module; 0: off)")
-        ->capture_default_str();
+    app.add_option("--light-read", lightReadScales,
+                   "the decoder also reads the pyramid on the light's shadow ray, at each of these multiples of the offset "
+                   "depth along -wi from the offset lookup (0.5: the ray's midpoint in the layer; needs the offset module; "
+                   "0: off)")
+        ->expected(1, neumip::layout::kMaxLightReads);
     app.add_option("--light-read-min-cos", lightReadMinCos, "the light read's shift uses max(cos theta_i, this)")
         ->capture_default_str()->check(CLI::Range(1e-3, 1.0));
     app.add_flag("--cosine-factored", o.model.decoderLayout.cosineFactored,
@@ -131,12 +133,18 @@ int main(int argc, char** argv) {
         neumip::layout::parseDirectionInput(name, d);
         o.model.decoderLayout.directions.push_back(d);
     }
-    if (lightReadScale != 0.0) {
+    if (lightReadScales == std::vector<float>{0.0f}) lightReadScales.clear();
+    if (!lightReadScales.empty()) {
         if (noOffset) {
             std::fprintf(stderr, "neumip-train: --light-read follows the offset network's depth (drop --no-offset)\n");
             return 2;
         }
-        o.model.decoderLayout.lightRead = neumip::LightRead{float(lightReadScale), lightReadMinCos};
+        for (float scale : lightReadScales)
+            if (!(std::isfinite(scale) && scale != 0.0f)) {
+                std::fprintf(stderr, "neumip-train: --light-read: each scale must be a finite non-zero number (got %g)\n", scale);
+                return 2;
+            }
+        o.model.decoderLayout.lightRead = neumip::LightRead{lightReadScales, lightReadMinCos};
     }
     o.requiredResolution = resolution;
     o.requiredBaseRadius = baseRadius;

@@ -278,13 +278,14 @@ torch::Tensor NeuMipModel::forward(const QueryBatch& q, bool nonNegative) {
         for (auto& input : inputs) input = input * options_.directionScale;
     inputs.push_back(v);
     if (const auto& light = options_.decoderLayout.lightRead) {
-        // model/light_read.h: u_L = u' - s r ωi.xy / max(ωi.z, c); r = 0 without the offset.
-        torch::Tensor uvLight = uv;
-        if (depth.defined()) {
-            auto cosine = torch::clamp_min(q.wi.slice(1, 2, 3), light->minCos);
-            uvLight = (uv - double(light->scale) * depth * q.wi.slice(1, 0, 2) / cosine).contiguous();
+        // model/light_read.h: u_L = u' - s r ωi.xy / max(ωi.z, c) per scale s; r = 0 without the offset.
+        torch::Tensor shadowRay;  // r ωi.xy / max(ωi.z, c)
+        if (depth.defined())
+            shadowRay = depth * q.wi.slice(1, 0, 2) / torch::clamp_min(q.wi.slice(1, 2, 3), light->minCos);
+        for (float scale : light->scales) {
+            const torch::Tensor uvLight = shadowRay.defined() ? (uv - double(scale) * shadowRay).contiguous() : uv;
+            inputs.push_back(trilinearLookup(levels, uvLight, q.level));
         }
-        inputs.push_back(trilinearLookup(levels, uvLight, q.level));
     }
     auto rgb = yuvExpShadow(runMlp(decoder_, torch::cat(inputs, 1), options_.fusedMlp), nonNegative);
     return options_.decoderLayout.cosineFactored ? rgb * q.wi.slice(1, 2, 3) : rgb;

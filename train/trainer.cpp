@@ -10,6 +10,7 @@
 #include <random>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 #include <torch/torch.h>
 
@@ -170,7 +171,8 @@ std::string runConfig(const TrainOptions& o, const Dataset& d) {
         o.logKnee != 1.0 ? fmt::format(" log_knee={}", o.logKnee) : std::string(),
         o.averageDecay > 0 ? fmt::format(" average_decay={}", o.averageDecay) : std::string(),
         o.bakePyramidBlur ? std::string(" bake_pyramid_blur=1") : std::string(),
-        m.decoderLayout.lightRead ? fmt::format(" light_read={},{}", m.decoderLayout.lightRead->scale,
+        // One scale is named as before the list existed, so those checkpoints still resume.
+        m.decoderLayout.lightRead ? fmt::format(" light_read={},{}", fmt::join(m.decoderLayout.lightRead->scales, "/"),
                                                 m.decoderLayout.lightRead->minCos)
                                   : std::string());
 }

@@ -1,6 +1,7 @@
 // The model layout in the file (material/layout.h, NEUMIP.md §5-6): version 2 declares the
 // decoder's direction inputs and the factored-out cosine; version 1 files keep loading with the
-// defaults; version 3 adds the offset's fixed-point steps (older files: 1); unknown keys are refused.
+// defaults; version 3 adds the offset's fixed-point steps (older files: 1); version 4 the light read
+// (one scale), version 5 its list of scales; unknown keys are refused.
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -72,37 +73,62 @@ TEST(MaterialLayout, Version3RoundTripsOffsetSteps) {
     EXPECT_EQ(loadMaterial(dir).offset->steps, 2);
 }
 
-TEST(MaterialLayout, Version4RoundTripsTheLightRead) {
+TEST(MaterialLayout, Version5RoundTripsTheLightReads) {
     TestMaterialOptions o{.resolution = 16, .levels = 3};
-    o.decoderLayout.lightRead = LightRead{0.75f, 0.25f};
-    const fs::path dir = scratch("v4");
+    o.decoderLayout.lightRead = LightRead{{0.25f, 0.5f, 1.0f}, 0.25f};
+    const fs::path dir = scratch("v5");
     saveMaterial(makeTestMaterial(o), dir, false);
     const json j = readJson(dir / "material.json");
-    EXPECT_EQ(j["version"], 4);
-    EXPECT_EQ(j["decoder"]["light_read"]["scale"], 0.75);
+    EXPECT_EQ(j["version"], 5);
+    EXPECT_EQ(j["decoder"]["light_read"]["scales"], json::array({0.25, 0.5, 1.0}));
     EXPECT_EQ(j["decoder"]["light_read"]["min_cos"], 0.25);
     const Material m = loadMaterial(dir);
     EXPECT_EQ(m.decoderLayout, o.decoderLayout);
+    EXPECT_EQ(m.decoder.inputs(), 4 + 4 * 7) << "directions, then the first lookup and three light reads of the 7 channels";
+}
+
+TEST(MaterialLayout, Version4HoldsOneLightRead) {
+    TestMaterialOptions o{.resolution = 16, .levels = 3};
+    o.decoderLayout.lightRead = LightRead{{0.75f}, 0.25f};
+    const fs::path dir = scratch("v4");
+    saveMaterial(makeTestMaterial(o), dir, false);
+    json j = readJson(dir / "material.json");
+    j["version"] = 4;
+    j["decoder"]["light_read"] = {{"scale", 0.75}, {"min_cos", 0.25}};
+    writeJson(dir / "material.json", j);
+    const Material m = loadMaterial(dir);
+    EXPECT_EQ(m.decoderLayout, o.decoderLayout);
     EXPECT_EQ(m.decoder.inputs(), 4 + 2 * 7) << "directions, then two lookups of the 7 channels";
+    // The shipped version-4 materials load with their one scale.
+    const Material shipped = loadMaterial(fs::path(NEUMIP_SOURCE_DIR) / "materials/cliff.neumip");
+    ASSERT_TRUE(shipped.decoderLayout.lightRead);
+    EXPECT_EQ(shipped.decoderLayout.lightRead->scales, std::vector<float>{0.5f});
 }
 
 TEST(MaterialLayout, RefusesALightReadThatDoesNotFit) {
     TestMaterialOptions o{.resolution = 16, .levels = 3};
-    o.decoderLayout.lightRead = LightRead{};
-    const fs::path dir = scratch("v4-bad");
+    o.decoderLayout.lightRead = LightRead{{0.5f, 1.0f}, 0.2f};
+    const fs::path dir = scratch("v5-bad");
     saveMaterial(makeTestMaterial(o), dir, false);
     const json good = readJson(dir / "material.json");
     auto refused = [&](const std::function<void(json&)>& edit, const std::string& field) { expectRefused(dir, good, edit, field); };
     refused([](json& j) { j["version"] = 3; }, "\"decoder.light_read\": unknown key");
+    refused([](json& j) { j["version"] = 4; }, "\"decoder.light_read.scales\": unknown key");
     refused([](json& j) { j["decoder"]["light_read"]["min_cos"] = 0.0; }, "decoder.light_read.min_cos");
-    refused([](json& j) { j["decoder"]["light_read"]["scale"] = 0.0; }, "decoder.light_read.scale");
+    refused([](json& j) { j["decoder"]["light_read"]["scales"][1] = 0.0; }, "decoder.light_read.scales");
+    refused([](json& j) { j["decoder"]["light_read"]["scales"][0] = "half"; }, "decoder.light_read.scales[0]");
+    refused([](json& j) { j["decoder"]["light_read"]["scales"] = 0.5; }, "decoder.light_read.scales");
+    refused([](json& j) { j["decoder"]["light_read"]["scales"] = json::array(); }, "decoder.light_read.scales");
+    refused([](json& j) { j["decoder"]["light_read"]["scales"] = json::array({0.1, 0.2, 0.3, 0.4, 0.5}); },
+            "decoder.light_read.scales");
     refused([](json& j) { j["decoder"]["light_read"]["steps"] = 2; }, "\"decoder.light_read.steps\": unknown key");
-    // The decoder's first layer must take both lookups.
+    // The decoder's first layer must take every lookup.
+    refused([](json& j) { j["decoder"]["light_read"]["scales"] = json::array({0.5}); }, "decoder.network[0].weight");
     refused([](json& j) { j["decoder"].erase("light_read"); }, "decoder.network[0].weight");
     // Without the offset module there is no depth to follow.
     TestMaterialOptions noOffset = o;
     noOffset.offset = false;
-    EXPECT_THROW(saveMaterial(makeTestMaterial(noOffset), scratch("v4-no-offset"), false), MaterialError);
+    EXPECT_THROW(saveMaterial(makeTestMaterial(noOffset), scratch("v5-no-offset"), false), MaterialError);
 }
 
 TEST(MaterialLayout, Version2MeansOneOffsetStep) {

@@ -138,14 +138,14 @@ TEST(GlVsCpu, OffsetStepsMatch) {
 }
 
 TEST(GlVsCpu, LightReadMatches) {
-    // A version-4 decoder that also reads the pyramid on the shadow ray, after two offset steps:
-    // grazing lights, where the read lands farthest from u' (and where max(ωi.z, 0.2) clamps),
-    // the offset off (the read lands on u' itself), and a coarse level.
+    // A decoder that also reads the pyramid three times on the shadow ray, after two offset steps:
+    // grazing lights, where the reads land farthest from u' (and where max(ωi.z, 0.2) clamps),
+    // the offset off (the reads land on u' itself), and a coarse level.
     TestMaterialOptions o;
     o.offsetSteps = 2;
     o.decoderLayout.directions = {DirectionInput::Wi, DirectionInput::Wo, DirectionInput::Half};
     o.decoderLayout.cosineFactored = true;
-    o.decoderLayout.lightRead = LightRead{0.5f, 0.2f};
+    o.decoderLayout.lightRead = LightRead{{0.25f, 0.5f, 1.0f}, 0.2f};
     const Material m = loadedTestMaterial(o, "light-read");
     ASSERT_TRUE(m.decoderLayout.lightRead);
     const float brightest = expectFlatShotsMatch(m, {

@@ -112,12 +112,12 @@ TEST(TrainerForward, EqualsPlainEvaluationWithHalfVectorAndFactoredCosine) {
 }
 
 TEST(TrainerForward, EqualsPlainEvaluationWithLightRead) {
-    // The decoder's second lookup on the shadow ray follows the last of two offset steps' depth.
+    // The decoder's lookups on the shadow ray follow the last of two offset steps' depth.
     TestMaterialOptions o = smallMaterialOptions(8);
     o.offsetSteps = 2;
     o.decoderLayout.directions = {DirectionInput::Wi, DirectionInput::Wo, DirectionInput::Half};
     o.decoderLayout.cosineFactored = true;
-    o.decoderLayout.lightRead = LightRead{0.5f, 0.2f};
+    o.decoderLayout.lightRead = LightRead{{0.5f, 1.0f}, 0.2f};
     compareAtRandomQueries(makeTestMaterial(o));
 }
 

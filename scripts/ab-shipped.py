@@ -1,0 +1,102 @@
+#!/usr/bin/env python3
+"""A/B of one change to the shipped materials' own training commands (docs/training.md).
+
+Each named material's recorded command (its material.json's training.command) runs again with
+the change, its outputs under out/ab-shipped/ (NAME_SUFFIX.neumip, .csv, .ckpt, .log), all the
+named materials side by side, one process each. Then the held-out PSNR per level of each new
+file is printed against the shipped one. The shipped files are not touched.
+
+  scripts/ab-shipped.py SUFFIX --set "--light-read 0.25 0.5 1" [--set ...] NAME [NAME ...]
+  scripts/ab-shipped.py SUFFIX --set "--min-cos 0.3" --dry-run wool cliff   # print the commands
+  scripts/ab-shipped.py SUFFIX --compare NAME ...                           # the table only
+
+--set "FLAG VALUE..." replaces that flag's values in the command, or adds the flag where the
+command has none; "--set FLAG" with no value adds (or keeps) a plain flag.
+"""
+import argparse
+import json
+import shlex
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+OUT = Path("out/ab-shipped")
+
+
+def is_flag(token):
+    return token.startswith("--")
+
+
+def set_flag(args, flag, values):
+    """args with FLAG's values replaced by VALUES (FLAG appended when absent)."""
+    if flag in args:
+        k = args.index(flag)
+        end = k + 1
+        while end < len(args) and not is_flag(args[end]):
+            end += 1
+        return args[:k + 1] + values + args[end:]
+    return args + [flag] + values
+
+
+def command_for(name, suffix, changes):
+    material = ROOT / "materials" / f"{name}.neumip"
+    recorded = json.loads((material / "material.json").read_text())["training"]["command"]
+    args = shlex.split(recorded)
+    new = f"{name}_{suffix}"
+    for flag, values in [("--out", [str(OUT / f"{new}.neumip")]), ("--name", [new]),
+                         ("--log", [str(OUT / f"{new}.csv")]), ("--checkpoint", [str(OUT / f"{new}.ckpt")])]:
+        if flag not in args:
+            sys.exit(f"ab-shipped: {material}/material.json: training.command has no {flag}")
+        args = set_flag(args, flag, values)
+    for change in changes:
+        words = shlex.split(change)
+        if not words or not is_flag(words[0]):
+            sys.exit(f"ab-shipped: --set \"{change}\": give a flag, then its values")
+        args = set_flag(args, words[0], words[1:])
+    return args
+
+
+def compare(name, suffix):
+    def validation(folder):
+        training = json.loads((folder / "material.json").read_text())["training"]
+        return training["validation"]["psnr_db"], training["iterations"]
+    new, new_steps = validation(ROOT / OUT / f"{name}_{suffix}.neumip")
+    old, old_steps = validation(ROOT / "materials" / f"{name}.neumip")
+    per_level = " ".join(f"{a - b:+.2f}" for a, b in zip(new, old))
+    print(f"| {name} | {suffix} | {new[0]:.2f} / {old[0]:.2f} | {sum(new) / len(new):.2f} / {sum(old) / len(old):.2f} "
+          f"| {new_steps} / {old_steps} | {per_level} |")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("suffix", help="names the new files: NAME_SUFFIX")
+    parser.add_argument("names", nargs="+", help="shipped materials (materials/NAME.neumip)")
+    parser.add_argument("--set", action="append", default=[], metavar='"FLAG VALUE..."', help="the change")
+    parser.add_argument("--dry-run", action="store_true", help="print the commands, run nothing")
+    parser.add_argument("--compare", action="store_true", help="print the table of finished runs only")
+    a = parser.parse_args()
+    if not a.compare:
+        if not a.set:
+            sys.exit("ab-shipped: nothing to change (give --set)")
+        commands = [command_for(name, a.suffix, a.set) for name in a.names]
+        for c in commands:
+            print(shlex.join(c))
+        if a.dry_run:
+            return
+        (ROOT / OUT).mkdir(parents=True, exist_ok=True)
+        runs = []
+        for name, c in zip(a.names, commands):
+            log = open(ROOT / OUT / f"{name}_{a.suffix}.log", "w")
+            runs.append(subprocess.Popen(c, cwd=ROOT, stdout=log, stderr=subprocess.STDOUT))
+        failed = [name for name, run in zip(a.names, runs) if run.wait() != 0]
+        if failed:
+            sys.exit(f"ab-shipped: training failed for {', '.join(failed)} (see {OUT}/NAME_{a.suffix}.log)")
+    print("| material | change | held-out L0 new / shipped (dB) | mean | steps | per level new − shipped (L0..) |")
+    print("|---|---|---|---|---|---|")
+    for name in a.names:
+        compare(name, a.suffix)
+
+
+if __name__ == "__main__":
+    main()
