@@ -9,6 +9,7 @@ file is printed against the shipped one. The shipped files are not touched.
   scripts/ab-shipped.py SUFFIX --set "--light-read 0.25 0.5 1" [--set ...] NAME [NAME ...]
   scripts/ab-shipped.py SUFFIX --set "--min-cos 0.3" --dry-run wool cliff   # print the commands
   scripts/ab-shipped.py SUFFIX --compare NAME ...                           # the table only
+  scripts/ab-shipped.py SUFFIX --ship NAME ...     # adopt: the new files become materials/NAME.neumip
 
 --set "FLAG VALUE..." replaces that flag's values in the command, or adds the flag where the
 command has none; "--set FLAG" with no value adds (or keeps) a plain flag.
@@ -16,6 +17,7 @@ command has none; "--set FLAG" with no value adds (or keeps) a plain flag.
 import argparse
 import json
 import shlex
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -57,6 +59,32 @@ def command_for(name, suffix, changes):
     return args
 
 
+def ship(name, suffix):
+    """out/ab-shipped/NAME_SUFFIX.neumip -> materials/NAME.neumip, with the name and the recorded
+    command's output paths back to the shipped ones; its log -> docs/training/NAME.csv."""
+    new = f"{name}_{suffix}"
+    source, target = ROOT / OUT / f"{new}.neumip", ROOT / "materials" / f"{name}.neumip"
+    shipped = json.loads((target / "material.json").read_text())["training"]["command"]
+    material = json.loads((source / "material.json").read_text())
+    command = material["training"]["command"]
+    recorded = shlex.split(command)
+    for flag in ["--out", "--name", "--log", "--checkpoint"]:
+        was = shlex.split(shipped)[shlex.split(shipped).index(flag) + 1]
+        now = recorded[recorded.index(flag) + 1]
+        # The paths and names have no characters the shell quotes, so the words are the text.
+        if f"{flag} {now} " not in command + " ":
+            sys.exit(f"ab-shipped: {source}: {flag} {now} not found in training.command")
+        command = (command + " ").replace(f"{flag} {now} ", f"{flag} {was} ", 1)[:-1]
+    material["name"] = name
+    material["training"]["command"] = command
+    for texture in ["pyramid.exr", "offset.exr"]:
+        if (source / texture).exists():
+            shutil.copy(source / texture, target / texture)
+    (target / "material.json").write_text(json.dumps(material, indent=1, ensure_ascii=False) + "\n")
+    shutil.copy(ROOT / OUT / f"{new}.csv", ROOT / "docs" / "training" / f"{name}.csv")
+    print(f"shipped {source} as {target}")
+
+
 def compare(name, suffix):
     def validation(folder):
         training = json.loads((folder / "material.json").read_text())["training"]
@@ -75,7 +103,12 @@ def main():
     parser.add_argument("--set", action="append", default=[], metavar='"FLAG VALUE..."', help="the change")
     parser.add_argument("--dry-run", action="store_true", help="print the commands, run nothing")
     parser.add_argument("--compare", action="store_true", help="print the table of finished runs only")
+    parser.add_argument("--ship", action="store_true", help="make the finished runs' files the shipped ones")
     a = parser.parse_args()
+    if a.ship:
+        for name in a.names:
+            ship(name, a.suffix)
+        return
     if not a.compare:
         if not a.set:
             sys.exit("ab-shipped: nothing to change (give --set)")

@@ -3,7 +3,8 @@
 # material's file at REV (before its light read) and the file now, alternating, ROUNDS times, so
 # that machine noise hits them alike. Prints the median wall ms of the full plane and sphere.
 # usage: scripts/bench-light-read.sh REV [BUILD_DIR] [ROUNDS] [MATERIAL ...]
-#        (defaults: build, 3, wool_twisted wool; the light read came in after fd2ec3c)
+#        (defaults: build, 3, wool_twisted wool; the light read came in after fd2ec3c, cobbles'
+#        three reads along the ray after 6a2fcab)
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
 [ $# -ge 1 ] || { echo "usage: $0 REV [BUILD_DIR] [ROUNDS] [MATERIAL ...]" >&2; exit 2; }

@@ -64,8 +64,12 @@ BAKE=--bake-pyramid-blur
 # no offset to follow; specular's A/B with it lost
 # 0.82 dB at level 0.
 LIGHT="--light-read 0.5"
+# cobbles reads it three times along the ray (docs/training.md, "Three light reads along the
+# shadow ray"): held-out mean +0.51 dB, the report's plane views +0.48, outside the old disk +0.54
+# against one read; cliff was level with it (plane +0.01 dB) and keeps one.
+LIGHT3="--light-read 0.25 0.5 1"
 declare -A EXTRA=([cliff]="$RECIPE --offset-steps 2 $LIGHT" [specular]="$RECIPE --offset-steps 2 $BAKE" [wool]="$RECIPE --offset-steps 2 $LIGHT"
-                  [wool_twisted]="$RECIPE $BAKE $LIGHT" [wool_twisted_nooffset]="$RECIPE --no-offset $BAKE" [cobbles]="$RECIPE $LIGHT")
+                  [wool_twisted]="$RECIPE $BAKE $LIGHT" [wool_twisted_nooffset]="$RECIPE --no-offset $BAKE" [cobbles]="$RECIPE $LIGHT3")
 # cliff, wool_twisted, its twin and cobbles have a 48-wide decoder (the offset network stays 16
 # wide; docs/training.md, "Decoder width 48" and "Shipped materials"): in the A/B cliff and
 # wool_twisted gained 0.43 / 0.46 dB at level 0, and the retrains beat the 32-wide files on the

@@ -158,6 +158,13 @@ TEST(ProgramKey, MaterialIdentityFollowsTheCodeNotTheTexels) {
     EXPECT_NE(identifyMaterial(a).hash, identifyMaterial(weights).hash);
     EXPECT_NE(identifyMaterial(a).hash, identifyMaterial(minCos).hash);
     EXPECT_NE(identifyMaterial(a).hash, identifyMaterial(makeTestMaterial({.resolution = 16, .levels = 4, .seed = 2})).hash);
+    // The light reads' scales are in the code, in their order (the weights are the same).
+    TestMaterialOptions o{.resolution = 16, .levels = 4};
+    o.decoderLayout.lightRead = LightRead{{0.25f, 0.5f}, 0.2f};
+    const Material reads = makeTestMaterial(o);
+    Material swapped = reads;
+    swapped.decoderLayout.lightRead->scales = {0.5f, 0.25f};
+    EXPECT_NE(identifyMaterial(reads).hash, identifyMaterial(swapped).hash);
 }
 
 TEST(ProgramKey, RendererCompilesOnlyOnAMiss) {
