@@ -67,9 +67,9 @@ def ship(name, suffix):
     shipped = json.loads((target / "material.json").read_text())["training"]["command"]
     material = json.loads((source / "material.json").read_text())
     command = material["training"]["command"]
-    recorded = shlex.split(command)
+    recorded, shipped_words = shlex.split(command), shlex.split(shipped)
     for flag in ["--out", "--name", "--log", "--checkpoint"]:
-        was = shlex.split(shipped)[shlex.split(shipped).index(flag) + 1]
+        was = shipped_words[shipped_words.index(flag) + 1]
         now = recorded[recorded.index(flag) + 1]
         # The paths and names have no characters the shell quotes, so the words are the text.
         if f"{flag} {now} " not in command + " ":
