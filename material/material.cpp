@@ -135,6 +135,12 @@ void validateMaterial(const Material& m, const std::string& where) {
         if (!(m.offset->minCos > 0.0f && m.offset->minCos <= 1.0f)) fail("offset.min_cos", "must be in (0, 1]");
         if (m.offset->steps < 1 || m.offset->steps > kMaxOffsetSteps)
             fail("offset.steps", fmt::format("must be in 1..{}", kMaxOffsetSteps));
+        if (const auto& march = m.offset->march) {
+            if (march->samples < 1 || march->samples > kMaxMarchSamples)
+                fail("offset.march.samples", fmt::format("must be in 1..{}", kMaxMarchSamples));
+            if (!(march->depth > 0.0f && march->depth <= 1.0f)) fail("offset.march.depth", "must be in (0, 1]");
+            if (m.offset->steps != 1) fail("offset.march", "needs offset.steps = 1 (the march replaces the fixed-point steps)");
+        }
     }
     auto finiteNetwork = [&](const Mlp& mlp, const std::string& name) {
         for (size_t k = 0; k < mlp.layers.size(); ++k) {
@@ -170,11 +176,17 @@ Material loadMaterial(const fs::path& folder) {
     const JsonField offset = root["offset"];
     if (!offset.isNull()) {
         if (version < 3) offset.onlyKeys({"file", "resolution", "levels", "channels", "min_cos", "network"});
-        else offset.onlyKeys({"file", "resolution", "levels", "channels", "min_cos", "network", "steps"});
+        else if (version < 6) offset.onlyKeys({"file", "resolution", "levels", "channels", "min_cos", "network", "steps"});
+        else offset.onlyKeys({"file", "resolution", "levels", "channels", "min_cos", "network", "steps", "march"});
         OffsetModule o;
         o.texture = readPyramid(folder, offset);
         o.minCos = float(offset["min_cos"].number());
         if (version >= 3) o.steps = offset["steps"].integer();
+        if (version >= 6)
+            if (auto march = offset.find("march"); march && !march->isNull()) {
+                march->onlyKeys({"samples", "depth"});
+                o.march = OffsetModule::March{(*march)["samples"].integer(), float((*march)["depth"].number())};
+            }
         o.network = readNetwork(offset["network"]);
         m.offset = std::move(o);
     }
@@ -247,6 +259,8 @@ void saveMaterial(const Material& m, const fs::path& folder, bool half) {
                        {"min_cos", m.offset->minCos},
                        {"steps", m.offset->steps},
                        {"network", networkJson(m.offset->network)}};
+        if (const auto& march = m.offset->march)
+            j["offset"]["march"] = {{"samples", march->samples}, {"depth", march->depth}};
         writeMipmappedExr(folder / "offset.exr", m.offset->texture.levels, "O", half);
     } else {
         j["offset"] = nullptr;

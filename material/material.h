@@ -16,9 +16,10 @@ namespace neumip {
 // Version 2 adds decoder.inputs and decoder.cosine_factored; version 1 files mean
 // ["wi", "wo"] and false, and still load. Version 3 adds offset.steps; older files mean 1.
 // Version 4 adds the optional decoder.light_read (one scale); older files have none. Version 5
-// gives the light read a list of scales.
-inline constexpr int kMaterialVersion = 5;
+// gives the light read a list of scales. Version 6 adds the optional offset.march.
+inline constexpr int kMaterialVersion = 6;
 inline constexpr int kMaxOffsetSteps = 8;
+inline constexpr int kMaxMarchSamples = 32;
 
 struct MaterialError : std::runtime_error {
     using std::runtime_error::runtime_error;
@@ -67,6 +68,15 @@ struct OffsetModule {
     // with d = (ωo.x, ωo.y) / max(ωo.z, min_cos). 1 is the paper's single step; more let the
     // depth be read where the ray lands, as parallax occlusion mapping refines its hit.
     int steps = 1;
+    // With a march (docs/conventions.md, "The offset march") the network's output is a surface
+    // depth s = depth · sigmoid(F_off) in (0, depth), and u' is where the view ray first passes
+    // below it, found as parallax occlusion mapping finds its hit: `samples` equal steps in depth
+    // down to `depth`, then the secant of the bracketing pair. Needs steps = 1.
+    struct March {
+        int samples = 8;
+        float depth = 0.1f;  // periods of uv per unit of the ray's depth, as r
+    };
+    std::optional<March> march;
 };
 
 struct Material {

@@ -83,6 +83,14 @@ Material makeTestMaterial(const TestMaterialOptions& o) {
                                        layout::kOffsetOutputs), 0.03f, random);
         off.network.layers.back().bias[0] = -0.02f;
         off.steps = o.offsetSteps;
+        if (o.marchSamples > 0) {
+            // A surface depth D sigmoid(F_off) that varies over most of (0, D), so the march's
+            // hits fall at different samples.
+            off.march = OffsetModule::March{o.marchSamples, o.marchDepth};
+            DenseLayer& last = off.network.layers.back();
+            for (float& w : last.weight) w *= 60.0f;
+            last.bias[0] = 0.0f;
+        }
         m.offset = std::move(off);
     }
     m.decoderLayout = o.decoderLayout;

@@ -17,6 +17,8 @@ struct TestMaterialOptions {
     int hiddenLayers = 3; // 4 linear layers in all, as in the paper
     int offsetHiddenLayers = 0; // hidden layers of the offset network; 0: `hiddenLayers`
     int offsetSteps = 1;  // fixed-point steps of the offset (OffsetModule::steps)
+    int marchSamples = 0; // > 0: an offset march (OffsetModule::march) of this many samples
+    float marchDepth = 0.1f;
     uint32_t seed = 1;
     DecoderLayout decoderLayout{};  // the decoder's direction inputs and cosine factor
 };

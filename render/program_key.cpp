@@ -69,6 +69,11 @@ MaterialIdentity identifyMaterial(const Material& m) {
         h.add(m.offset->texture);
         h.add(m.offset->minCos);
         h.add(m.offset->steps);
+        h.add(int(m.offset->march.has_value()));
+        if (const auto& march = m.offset->march) {
+            h.add(march->samples);
+            h.add(march->depth);
+        }
         h.add(m.offset->network);
     }
     return {h.value(), false, m.pyramid.channels, m.pyramid.levelCount(), m.offset.has_value()};

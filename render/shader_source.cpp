@@ -209,6 +209,8 @@ ShaderSources generateShaders(const Material& m, const Shot& shot, const ShaderO
         f += fmt::format("#define OFFSET_TEXTURES {}\n#define OFFSET_LEVELS {}\n#define OFFSET_MIN_COS {}\n#define OFFSET_STEPS {}\n",
                          layout::rgbaTextures(off.texture.channels), off.texture.levelCount(), glslFloat(off.minCos),
                          off.steps);
+        f += fmt::format("#define OFFSET_MARCH_SAMPLES {}\n", off.march ? off.march->samples : 0);
+        if (off.march) f += fmt::format("#define OFFSET_MARCH_DEPTH {}\n", glslFloat(off.march->depth));
         std::vector<std::string> in = latentInputs("t", off.texture.channels);
         in.insert(in.end(), {"wo.x", "wo.y"});
         f += generateNetwork(off.network, "float offsetNetwork(vec4 t[OFFSET_TEXTURES], vec2 wo)", in, {"float r ="},

@@ -49,6 +49,11 @@ int main(int argc, char** argv) {
     app.add_option("--offset-steps", o.model.offsetSteps,
                    "fixed-point steps of the offset: the depth read again where the previous step landed (1: the paper's)")
         ->capture_default_str()->check(CLI::Range(1, neumip::kMaxOffsetSteps));
+    std::vector<double> march;
+    app.add_option("--march", march,
+                   "N DEPTH: the offset marches the view ray in N depth steps down to DEPTH (periods) and takes its first "
+                   "hit of the network's surface depth DEPTH sigmoid(F_off), instead of fixed-point steps")
+        ->expected(2);
     app.add_option("--iterations", o.iterations, "training steps")->capture_default_str()->check(CLI::PositiveNumber);
     app.add_option("--batch", o.batch, "queries per step")->capture_default_str()->check(CLI::Range(1, 1 << 22));
     app.add_option("--lr", o.learningRate, "Adam learning rate")->capture_default_str()->check(CLI::PositiveNumber);
@@ -145,6 +150,20 @@ int main(int argc, char** argv) {
                 return 2;
             }
         o.model.decoderLayout.lightRead = neumip::LightRead{lightReadScales, lightReadMinCos};
+    }
+    if (!march.empty()) {
+        const double samples = march[0], depth = march[1];
+        if (noOffset || o.model.offsetSteps != 1) {
+            std::fprintf(stderr, "neumip-train: --march replaces the offset's fixed-point steps (needs the offset and --offset-steps 1)\n");
+            return 2;
+        }
+        if (!(samples >= 1 && samples <= neumip::kMaxMarchSamples && samples == std::floor(samples)) || !(depth > 0 && depth <= 1)) {
+            std::fprintf(stderr, "neumip-train: --march N DEPTH: N must be an integer in 1..%d and DEPTH in (0, 1] (got %g %g)\n",
+                         neumip::kMaxMarchSamples, samples, depth);
+            return 2;
+        }
+        o.model.marchSamples = int(samples);
+        o.model.marchDepth = depth;
     }
     o.requiredResolution = resolution;
     o.requiredBaseRadius = baseRadius;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -252,6 +253,44 @@ void NeuMipModel::setOffsetFrozen(bool frozen) {
     if (frozen) offsetTexture_.mutable_grad() = torch::Tensor();
 }
 
+std::pair<torch::Tensor, torch::Tensor> NeuMipModel::marchOffset(const std::vector<torch::Tensor>& offsetTexture,
+                                                                 const torch::Tensor& uv, const torch::Tensor& level,
+                                                                 const torch::Tensor& woxy, const torch::Tensor& direction) {
+    // model/offset.cpp: samples t_j = D j / N, the first j >= 1 with t_j >= s(u - t_j d), the
+    // secant of t_{j-1}, t_j. The search runs without gradients on the samples 1..N-1 (j = N ends
+    // the march anyway, since s < D); only the bracketing pair is evaluated again with them (the hit
+    // depends on the two surface depths).
+    const int n = options_.marchSamples;
+    const double maxDepth = options_.marchDepth;
+    const double stepDepth = maxDepth / n;
+    const int64_t batch = uv.size(0);
+    auto surfaceAt = [&](const torch::Tensor& u, const torch::Tensor& lookupLevel, const torch::Tensor& wo) {
+        auto raw = runMlp(offsetNetwork_, torch::cat({trilinearLookup(offsetTexture, u, lookupLevel), wo}, 1), options_.fusedMlp);
+        return maxDepth * torch::sigmoid(raw);
+    };
+    torch::Tensor hitIndex = torch::full({batch}, n, torch::kLong);  // [B]: j of each query
+    if (n > 1) {
+        torch::NoGradGuard guard;
+        const int searched = n - 1;
+        auto depths = torch::arange(1, n, torch::kFloat) * stepDepth;  // t_1 .. t_{N-1}
+        auto rays = depths.repeat_interleave(batch).unsqueeze(1);      // sample j's block of B rows
+        auto u = (uv.repeat({searched, 1}) - rays * direction.repeat({searched, 1})).contiguous();
+        auto s = surfaceAt(u, level.repeat({searched}).contiguous(), woxy.repeat({searched, 1})).view({searched, batch});
+        // Row N - 1 stands for j = N, which ends the march where no earlier sample does.
+        auto below = torch::cat({depths.unsqueeze(1) >= s, torch::ones({1, batch}, torch::kBool)});
+        hitIndex = below.to(torch::kInt).argmax(0) + 1;  // the first true
+    }
+    auto previousRay = ((hitIndex - 1).to(torch::kFloat) * stepDepth).unsqueeze(1);
+    auto ray = previousRay + stepDepth;
+    auto previousSurface = surfaceAt((uv - previousRay * direction).contiguous(), level, woxy);
+    auto surface = surfaceAt((uv - ray * direction).contiguous(), level, woxy);
+    // Both are >= 0 in exact arithmetic; the batched search may round a hair the other way.
+    auto above = torch::clamp_min(previousSurface - previousRay, 0.0);
+    auto beneath = torch::clamp_min(ray - surface, 0.0);
+    auto hit = previousRay + stepDepth * above / torch::clamp_min(above + beneath, 1e-12);
+    return {(uv - hit * direction).contiguous(), -hit};
+}
+
 torch::Tensor NeuMipModel::forward(const QueryBatch& q, bool nonNegative) {
     torch::Tensor uv = q.uv;
     torch::Tensor depth;  // the last step's r, which the light read follows
@@ -260,11 +299,14 @@ torch::Tensor NeuMipModel::forward(const QueryBatch& q, bool nonNegative) {
         auto offLevel = torch::clamp_max(q.level, float(options_.offsetLevels - 1)).contiguous();
         auto cosine = torch::clamp_min(q.wo.slice(1, 2, 3), options_.minCos);
         const std::vector<torch::Tensor> offsetTexture = offsetLevels();
-        for (int step = 0; step < options_.offsetSteps; ++step) {
-            auto tOff = trilinearLookup(offsetTexture, uv, offLevel);
-            depth = runMlp(offsetNetwork_, torch::cat({tOff, woxy}, 1), options_.fusedMlp);
-            uv = (q.uv + depth * woxy / cosine).contiguous();
-        }
+        if (options_.marchSamples > 0)
+            std::tie(uv, depth) = marchOffset(offsetTexture, q.uv, offLevel, woxy, woxy / cosine);
+        else
+            for (int step = 0; step < options_.offsetSteps; ++step) {
+                auto tOff = trilinearLookup(offsetTexture, uv, offLevel);
+                depth = runMlp(offsetNetwork_, torch::cat({tOff, woxy}, 1), options_.fusedMlp);
+                uv = (q.uv + depth * woxy / cosine).contiguous();
+            }
     }
     const std::vector<torch::Tensor> levels = pyramidLevels(pyramidBlurSigma);
     auto v = trilinearLookup(levels, uv, q.level);
@@ -305,6 +347,8 @@ Material NeuMipModel::toMaterial(const std::string& name, float baseRadius) {
         off.texture = buildMipChain(exportTexture(offsetLevels()[0], options_.resolution), options_.offsetLevels);
         off.minCos = options_.minCos;
         off.steps = options_.offsetSteps;
+        if (options_.marchSamples > 0)
+            off.march = OffsetModule::March{options_.marchSamples, float(options_.marchDepth)};
         off.network = exportMlp(offsetNetwork_);
         m.offset = std::move(off);
     }
@@ -335,6 +379,8 @@ void NeuMipModel::loadFrom(const Material& material) {
         importMlp(offsetNetwork_, material.offset->network, "offset network");
         options_.minCos = material.offset->minCos;
         options_.offsetSteps = material.offset->steps;
+        options_.marchSamples = material.offset->march ? material.offset->march->samples : 0;
+        if (material.offset->march) options_.marchDepth = material.offset->march->depth;
         setOffsetFrozen(true);  // the material's texture is final: no curriculum blur
     }
     if (material.decoderLayout != options_.decoderLayout)

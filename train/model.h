@@ -68,6 +68,10 @@ public:
     void loadFrom(const Material& material);
 
 private:
+    // The offset march (material.json offset.march): u' and r = -t at the view ray's hit.
+    std::pair<torch::Tensor, torch::Tensor> marchOffset(const std::vector<torch::Tensor>& offsetTexture, const torch::Tensor& uv,
+                                                        const torch::Tensor& level, const torch::Tensor& woxy,
+                                                        const torch::Tensor& direction);
     // The pyramid levels blurred by σ = blurSigma / 2^s on level s (the curriculum's blur; 0: as they are).
     std::vector<torch::Tensor> pyramidLevels(double blurSigma);
 

@@ -38,6 +38,10 @@ struct ModelOptions {
     int offsetDepth() const { return offsetLayers > 0 ? offsetLayers : layers; }
     float minCos = 0.6f;     // the 0.6 of H (NEUMIP.md §4)
     int offsetSteps = 1;     // fixed-point steps of the offset (material.json offset.steps)
+    // > 0: the offset marches the view ray in this many depth steps down to marchDepth
+    // (material.json offset.march) instead of taking fixed-point steps.
+    int marchSamples = 0;
+    double marchDepth = 0.1;
     // The decoder sees its direction inputs (x, y of each, in [-1, 1]) multiplied by this while
     // training; the export folds it into the first layer's weights, so files and shaders do not
     // change. Adam moves every weight by about the learning rate per step, so a scale s lets the

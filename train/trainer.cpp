@@ -161,7 +161,7 @@ std::string runConfig(const TrainOptions& o, const Dataset& d) {
     return fmt::format(
         "dataset={} R={} L={} c={} offset={} c_off={} L_off={} hidden={} offset_hidden={} layers={} offset_layers={} iterations={} batch={} lr={} "
         "final_lr={} decay={} loss={} seed={} blur={}..{} curriculum={} init={} decoder_inputs={} cosine_factored={} "
-        "latent_lr_scale={} pyramid_curriculum={} level_decay={} init_features={} init_feature_scale={} offset_steps={} direction_scale={} min_cos={}{}{}{}",
+        "latent_lr_scale={} pyramid_curriculum={} level_decay={} init_features={} init_feature_scale={} offset_steps={} direction_scale={} min_cos={}{}{}{}{}",
         d.folder.string(), m.resolution, m.levels, m.channels, m.offset, m.offsetChannels, m.offsetLevels, m.hidden,
         m.offsetWidth(), m.layers, m.offsetDepth(), o.iterations, o.batch, o.learningRate, o.finalLearningRate, o.decayFraction, lossName(o.loss), o.seed,
         o.blurStart, o.blurEnd, o.curriculumFraction, o.initStddev, decoderInputsName(m.decoderLayout),
@@ -171,6 +171,7 @@ std::string runConfig(const TrainOptions& o, const Dataset& d) {
         o.logKnee != 1.0 ? fmt::format(" log_knee={}", o.logKnee) : std::string(),
         o.averageDecay > 0 ? fmt::format(" average_decay={}", o.averageDecay) : std::string(),
         o.bakePyramidBlur ? std::string(" bake_pyramid_blur=1") : std::string(),
+        m.marchSamples > 0 ? fmt::format(" march={}/{}", m.marchSamples, m.marchDepth) : std::string(),
         // One scale is named as before the list existed, so those checkpoints still resume.
         m.decoderLayout.lightRead ? fmt::format(" light_read={},{}", fmt::join(m.decoderLayout.lightRead->scales, "/"),
                                                 m.decoderLayout.lightRead->minCos)

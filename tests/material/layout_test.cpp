@@ -1,7 +1,7 @@
 // The model layout in the file (material/layout.h, NEUMIP.md §5-6): version 2 declares the
 // decoder's direction inputs and the factored-out cosine; version 1 files keep loading with the
 // defaults; version 3 adds the offset's fixed-point steps (older files: 1); version 4 the light read
-// (one scale), version 5 its list of scales; unknown keys are refused.
+// (one scale), version 5 its list of scales, version 6 the offset march; unknown keys are refused.
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -79,7 +79,7 @@ TEST(MaterialLayout, Version5RoundTripsTheLightReads) {
     const fs::path dir = scratch("v5");
     saveMaterial(makeTestMaterial(o), dir, false);
     const json j = readJson(dir / "material.json");
-    EXPECT_EQ(j["version"], 5);
+    EXPECT_EQ(j["version"], kMaterialVersion);
     EXPECT_EQ(j["decoder"]["light_read"]["scales"], json::array({0.25, 0.5, 1.0}));
     EXPECT_EQ(j["decoder"]["light_read"]["min_cos"], 0.25);
     const Material m = loadMaterial(dir);
@@ -129,6 +129,40 @@ TEST(MaterialLayout, RefusesALightReadThatDoesNotFit) {
     TestMaterialOptions noOffset = o;
     noOffset.offset = false;
     EXPECT_THROW(saveMaterial(makeTestMaterial(noOffset), scratch("v5-no-offset"), false), MaterialError);
+}
+
+TEST(MaterialLayout, Version6RoundTripsTheMarch) {
+    const fs::path dir = scratch("v6");
+    saveMaterial(makeTestMaterial({.resolution = 16, .levels = 3, .marchSamples = 12, .marchDepth = 0.25f}), dir, false);
+    const json j = readJson(dir / "material.json");
+    EXPECT_EQ(j["version"], 6);
+    EXPECT_EQ(j["offset"]["march"]["samples"], 12);
+    EXPECT_EQ(j["offset"]["march"]["depth"], 0.25);
+    const Material m = loadMaterial(dir);
+    ASSERT_TRUE(m.offset->march);
+    EXPECT_EQ(m.offset->march->samples, 12);
+    EXPECT_EQ(m.offset->march->depth, 0.25f);
+    // Without a march nothing is written, and the shipped files (versions 3-5) have none.
+    const fs::path none = scratch("v6-none");
+    saveMaterial(makeTestMaterial({.resolution = 16, .levels = 3}), none, false);
+    EXPECT_FALSE(readJson(none / "material.json")["offset"].contains("march"));
+    EXPECT_FALSE(loadMaterial(fs::path(NEUMIP_SOURCE_DIR) / "materials/cliff.neumip").offset->march);
+}
+
+TEST(MaterialLayout, RefusesAMarchThatDoesNotFit) {
+    const fs::path dir = scratch("v6-bad");
+    saveMaterial(makeTestMaterial({.resolution = 16, .levels = 3, .marchSamples = 8}), dir, false);
+    const json good = readJson(dir / "material.json");
+    auto refused = [&](const std::function<void(json&)>& edit, const std::string& field) { expectRefused(dir, good, edit, field); };
+    refused([](json& j) { j["version"] = 5; }, "\"offset.march\": unknown key");
+    refused([](json& j) { j["offset"]["march"]["samples"] = 0; }, "offset.march.samples");
+    refused([](json& j) { j["offset"]["march"]["samples"] = kMaxMarchSamples + 1; }, "offset.march.samples");
+    refused([](json& j) { j["offset"]["march"]["samples"] = 2.5; }, "offset.march.samples");
+    refused([](json& j) { j["offset"]["march"]["depth"] = 0.0; }, "offset.march.depth");
+    refused([](json& j) { j["offset"]["march"]["depth"] = 1.5; }, "offset.march.depth");
+    refused([](json& j) { j["offset"]["march"].erase("depth"); }, "offset.march.depth");
+    refused([](json& j) { j["offset"]["march"]["steps"] = 2; }, "\"offset.march.steps\": unknown key");
+    refused([](json& j) { j["offset"]["steps"] = 2; }, "offset.march");
 }
 
 TEST(MaterialLayout, Version2MeansOneOffsetStep) {

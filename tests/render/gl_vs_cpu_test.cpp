@@ -137,6 +137,24 @@ TEST(GlVsCpu, OffsetStepsMatch) {
     });
 }
 
+TEST(GlVsCpu, OffsetMarchMatches) {
+    // A version-6 offset march of 8 samples down to 0.2 periods, with light reads that follow its
+    // depth: views from the normal to 10° elevation (the march's longest rays), a coarse level.
+    TestMaterialOptions o;
+    o.marchSamples = 8;
+    o.marchDepth = 0.2f;
+    o.decoderLayout.directions = {DirectionInput::Wi, DirectionInput::Wo, DirectionInput::Half};
+    o.decoderLayout.cosineFactored = true;
+    o.decoderLayout.lightRead = LightRead{{0.5f, 1.0f}, 0.2f};
+    const Material m = loadedTestMaterial(o, "march");
+    ASSERT_TRUE(m.offset->march);
+    const float brightest = expectFlatShotsMatch(m, {
+        {{0.3f, 0.2f}, {0.0f, 0.0f}, 0.0f}, {{-0.6f, 0.1f}, {0.6f, -0.5f}, 0.0f}, {{0.2f, 0.4f}, {-0.98f, 0.05f}, 1.5f},
+        {{0.0f, -0.5f}, {0.3f, 0.9f}, 3.0f},
+    });
+    EXPECT_GT(brightest, 0.05f) << "the comparison needs lit pixels";
+}
+
 TEST(GlVsCpu, LightReadMatches) {
     // A decoder that also reads the pyramid three times on the shadow ray, after two offset steps:
     // grazing lights, where the reads land farthest from u' (and where max(ωi.z, 0.2) clamps),

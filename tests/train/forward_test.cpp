@@ -27,6 +27,10 @@ ModelOptions optionsOf(const Material& m) {
         o.offsetHidden = m.offset->network.layers.front().outputs;
         o.offsetLayers = int(m.offset->network.layers.size());
         o.offsetSteps = m.offset->steps;
+        if (m.offset->march) {
+            o.marchSamples = m.offset->march->samples;
+            o.marchDepth = m.offset->march->depth;
+        }
     }
     o.hidden = m.decoder.layers.front().outputs;
     o.layers = int(m.decoder.layers.size());
@@ -147,6 +151,39 @@ TEST(TrainerForward, EqualsPlainEvaluationWithThreeOffsetSteps) {
     }
     EXPECT_GT(moved, 32);
     compareAtRandomQueries(m);
+}
+
+TEST(TrainerForward, EqualsPlainEvaluationWithAnOffsetMarch) {
+    // The batched search without gradients, then the bracketing pair again with them, must land
+    // where the plain march of model/offset.cpp does; with light reads that follow its depth.
+    TestMaterialOptions o = smallMaterialOptions(23);
+    o.marchSamples = 8;
+    o.marchDepth = 0.2f;
+    o.decoderLayout.lightRead = LightRead{{0.5f}, 0.2f};
+    compareAtRandomQueries(makeTestMaterial(o));
+}
+
+TEST(TrainerForward, OffsetMarchPassesGradientsToTheSurface) {
+    // The hit depends on the two bracketing surface depths, so the offset network and T_off get
+    // gradients through it.
+    TestMaterialOptions o = smallMaterialOptions(29);
+    o.marchSamples = 6;
+    o.marchDepth = 0.2f;
+    const Material m = makeTestMaterial(o);
+    NeuMipModel model(optionsOf(m));
+    model.loadFrom(m);
+    model.setOffsetFrozen(false);
+    const int B = 256;
+    QueryBatch q;
+    q.uv = torch::rand({B, 2});
+    q.level = torch::zeros({B});
+    q.wi = torch::tensor({0.3f, 0.2f, 0.9327379f}).repeat({B, 1});
+    q.wo = torch::tensor({0.8f, -0.3f, 0.5196152f}).repeat({B, 1});
+    model.forward(q).sum().backward();
+    double offsetGradient = 0.0;
+    for (auto& p : model.offsetNetwork()->parameters()) offsetGradient += p.grad().abs().sum().item<double>();
+    EXPECT_GT(offsetGradient, 0.0);
+    EXPECT_TRUE(std::isfinite(offsetGradient));
 }
 
 TEST(TrainerForward, EqualsPlainEvaluationWithASmallerMinCos) {
