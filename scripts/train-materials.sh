@@ -68,8 +68,10 @@ LIGHT="--light-read 0.5"
 # shadow ray"): held-out mean +0.51 dB, the report's plane views +0.48, outside the old disk +0.54
 # against one read; cliff was level with it (plane +0.01 dB) and keeps one.
 LIGHT3="--light-read 0.25 0.5 1"
+# The offset march over a surface depth of up to 0.06 periods (docs/training.md, "The offset march").
+MARCH_COBBLES="--march 8 0.06 --min-cos 0.15"
 declare -A EXTRA=([cliff]="$RECIPE --offset-steps 2 $LIGHT" [specular]="$RECIPE --offset-steps 2 $BAKE" [wool]="$RECIPE --offset-steps 2 $LIGHT"
-                  [wool_twisted]="$RECIPE $BAKE $LIGHT" [wool_twisted_nooffset]="$RECIPE --no-offset $BAKE" [cobbles]="$RECIPE $LIGHT3")
+                  [wool_twisted]="$RECIPE $BAKE $LIGHT" [wool_twisted_nooffset]="$RECIPE --no-offset $BAKE" [cobbles]="$RECIPE $LIGHT3 $MARCH_COBBLES")
 # cliff, wool_twisted, its twin and cobbles have a 48-wide decoder (the offset network stays 16
 # wide; docs/training.md, "Decoder width 48" and "Shipped materials"): in the A/B cliff and
 # wool_twisted gained 0.43 / 0.46 dB at level 0, and the retrains beat the 32-wide files on the
