@@ -148,6 +148,14 @@ TRAIN_ARGS+=(--hidden 32)  # the shipped decoder width (docs/training.md, "Netwo
 # ("The light read": the glossy specular lost with it, so a mirror-sampled source goes without).
 if grep -q -- '--decoder-inputs' <<<"$HELP"; then TRAIN_ARGS+=(--decoder-inputs wi wo half); fi
 if grep -q -- '--light-read' <<<"$HELP" && [ "$MIRROR" = 0 ]; then TRAIN_ARGS+=(--light-read 0.5); fi
+# A height field's offset marches the view ray over a surface depth of up to 1.2 times its height
+# scale, as the three shipped height fields do (docs/training.md, "The offset march": held-out
+# level 0 +1.6 to +5.4 dB); other sources (the weaves) keep the one-step depth.
+MARCH_DEPTH=$("$PY" -c 'import json, sys
+s = json.load(open(sys.argv[1]))
+h = s.get("height_scale")  # the height-field kinds have one, the weaves do not
+print(f"{min(1.2 * float(h), 1.0):.4g}" if isinstance(h, (int, float)) and h > 0 else "")' "$SOURCE")
+if grep -q -- '--march' <<<"$HELP" && [ -n "$MARCH_DEPTH" ]; then TRAIN_ARGS+=(--march 8 "$MARCH_DEPTH" --min-cos 0.15); fi
 DESCRIPTION=$("$PY" -c 'import json, sys; print(json.load(open(sys.argv[1])).get("description", ""))' "$SOURCE")
 [ -n "$DESCRIPTION" ] && TRAIN_ARGS+=(--description "$DESCRIPTION")
 echo "== training: $DATASET -> $MATERIAL ($MINUTES min budget)"

@@ -48,9 +48,8 @@ RECIPE=${RECIPE:---loss log --cosine-factored --pyramid-curriculum --level-decay
 # "Mirror-sampled queries").
 declare -A DATASET=([cliff]=cliff_q_k256 [specular]=specular_qm_k256 [wool]=wool_qg_k256 [wool_twisted]=wool_twisted_q_k256
                     [wool_twisted_nooffset]=wool_twisted_q_k256 [cobbles]=cobbles_q_k256)
-# cliff, wool and specular read their offset twice (--offset-steps 2: docs/training.md, "Offset
-# steps"): in 20-minute A/Bs +0.53, +0.80 and +0.88 dB at level 0; specular's retrain with it by
-# the faster trainer reached 19.44 dB against 17.96 with one step ("Shipped materials").
+# wool reads its offset twice (--offset-steps 2: docs/training.md, "Offset steps"): +0.80 dB at
+# level 0 in a 20-minute A/B (cliff and specular did too, before the march replaced the steps).
 # wool_twisted's retrain with two steps measured below its shipped file and was not shipped.
 # specular, wool_twisted and its twin bake the curriculum's last pyramid blur into the levels
 # (--bake-pyramid-blur: docs/training.md, "The curriculum's last step"): specular +1.43 dB at
@@ -68,10 +67,13 @@ LIGHT="--light-read 0.5"
 # shadow ray"): held-out mean +0.51 dB, the report's plane views +0.48, outside the old disk +0.54
 # against one read; cliff was level with it (plane +0.01 dB) and keeps one.
 LIGHT3="--light-read 0.25 0.5 1"
-# The offset march over a surface depth of up to 0.06 periods (docs/training.md, "The offset march").
-MARCH_COBBLES="--march 8 0.06 --min-cos 0.15"
-declare -A EXTRA=([cliff]="$RECIPE --offset-steps 2 $LIGHT" [specular]="$RECIPE --offset-steps 2 $BAKE" [wool]="$RECIPE --offset-steps 2 $LIGHT"
-                  [wool_twisted]="$RECIPE $BAKE $LIGHT" [wool_twisted_nooffset]="$RECIPE --no-offset $BAKE" [cobbles]="$RECIPE $LIGHT3 $MARCH_COBBLES")
+# The offset march over a surface depth of up to D periods, about each height field's depth
+# (docs/training.md, "The offset march"); it replaces the fixed-point steps. Against the shipped
+# files with steps, held-out level 0: cliff +2.83 dB, specular +1.57, cobbles +5.38; wool lost
+# (-0.09 dB at level 0, its plane views -0.67) and keeps its two steps.
+march() { echo "--march 8 $1 --min-cos 0.15"; }
+declare -A EXTRA=([cliff]="$RECIPE $LIGHT $(march 0.18)" [specular]="$RECIPE $BAKE $(march 0.05)" [wool]="$RECIPE --offset-steps 2 $LIGHT"
+                  [wool_twisted]="$RECIPE $BAKE $LIGHT" [wool_twisted_nooffset]="$RECIPE --no-offset $BAKE" [cobbles]="$RECIPE $LIGHT3 $(march 0.06)")
 # cliff, wool_twisted, its twin and cobbles have a 48-wide decoder (the offset network stays 16
 # wide; docs/training.md, "Decoder width 48" and "Shipped materials"): in the A/B cliff and
 # wool_twisted gained 0.43 / 0.46 dB at level 0, and the retrains beat the 32-wide files on the
