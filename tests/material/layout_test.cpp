@@ -100,7 +100,7 @@ TEST(MaterialLayout, Version4HoldsOneLightRead) {
     EXPECT_EQ(m.decoderLayout, o.decoderLayout);
     EXPECT_EQ(m.decoder.inputs(), 4 + 2 * 7) << "directions, then two lookups of the 7 channels";
     // The shipped version-4 materials load with their one scale.
-    const Material shipped = loadMaterial(fs::path(NEUMIP_SOURCE_DIR) / "materials/cliff.neumip");
+    const Material shipped = loadMaterial(fs::path(NEUMIP_SOURCE_DIR) / "materials/wool.neumip");
     ASSERT_TRUE(shipped.decoderLayout.lightRead);
     EXPECT_EQ(shipped.decoderLayout.lightRead->scales, std::vector<float>{0.5f});
 }
@@ -142,11 +142,17 @@ TEST(MaterialLayout, Version6RoundTripsTheMarch) {
     ASSERT_TRUE(m.offset->march);
     EXPECT_EQ(m.offset->march->samples, 12);
     EXPECT_EQ(m.offset->march->depth, 0.25f);
-    // Without a march nothing is written, and the shipped files (versions 3-5) have none.
+    // Without a march nothing is written; a shipped version-4 file has none, the shipped height
+    // fields (version 6) march.
     const fs::path none = scratch("v6-none");
     saveMaterial(makeTestMaterial({.resolution = 16, .levels = 3}), none, false);
     EXPECT_FALSE(readJson(none / "material.json")["offset"].contains("march"));
-    EXPECT_FALSE(loadMaterial(fs::path(NEUMIP_SOURCE_DIR) / "materials/cliff.neumip").offset->march);
+    const fs::path shipped = fs::path(NEUMIP_SOURCE_DIR) / "materials";
+    EXPECT_EQ(readJson(shipped / "wool.neumip/material.json")["version"], 4);
+    EXPECT_FALSE(loadMaterial(shipped / "wool.neumip").offset->march);
+    const Material cliff = loadMaterial(shipped / "cliff.neumip");
+    ASSERT_TRUE(cliff.offset->march);
+    EXPECT_EQ(cliff.offset->march->samples, 8);
 }
 
 TEST(MaterialLayout, RefusesAMarchThatDoesNotFit) {
