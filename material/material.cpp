@@ -182,11 +182,10 @@ Material loadMaterial(const fs::path& folder) {
         o.texture = readPyramid(folder, offset);
         o.minCos = float(offset["min_cos"].number());
         if (version >= 3) o.steps = offset["steps"].integer();
-        if (version >= 6)
-            if (auto march = offset.find("march"); march && !march->isNull()) {
-                march->onlyKeys({"samples", "depth"});
-                o.march = OffsetModule::March{(*march)["samples"].integer(), float((*march)["depth"].number())};
-            }
+        if (auto march = offset.find("march"); march && !march->isNull()) {  // onlyKeys refused it before version 6
+            march->onlyKeys({"samples", "depth"});
+            o.march = OffsetModule::March{(*march)["samples"].integer(), float((*march)["depth"].number())};
+        }
         o.network = readNetwork(offset["network"]);
         m.offset = std::move(o);
     }
