@@ -24,7 +24,8 @@ constexpr uint64_t kTrainDirections = 1, kValidationDirections = 2, kImageSample
 nlohmann::json commonIndex(const DatasetOptions& o, const MaterialSource& source) {
     nlohmann::json index;
     index["format"] = "neumip-dataset";
-    index["version"] = o.kind == DatasetKind::Queries ? 2 : 1;
+    // Version 3: the queries kind's held-out buffers (read from version 3 on).
+    index["version"] = o.kind == DatasetKind::Queries ? 3 : 1;
     if (o.kind == DatasetKind::Queries) index["kind"] = "queries";
     index["source"] = o.source.generic_string();
     index["name"] = source.name;
@@ -75,7 +76,7 @@ DatasetReport writeDataset(const DatasetOptions& o, const std::filesystem::path&
         index["levels"] = o.levels;
         index["buffers"] = o.buffers;
         index["queries"] = nlohmann::json::array();
-        for (int s = 0; s < o.levels; ++s) work += uint64_t(o.buffers) * (o.resolution >> s);
+        for (int s = 0; s < o.levels; ++s) work += uint64_t(o.buffers + o.heldOutBuffers) * (o.resolution >> s);
     }
     index["pairs"] = nlohmann::json::array();
     Progress progress("dataset " + source.name, work, o.progress);
@@ -86,18 +87,20 @@ DatasetReport writeDataset(const DatasetOptions& o, const std::filesystem::path&
         if (o.queryDirections.mirrorBuffers(o.buffers) + o.queryDirections.grazingBuffers(o.buffers) >= o.buffers)
             throw std::runtime_error("--mirror-fraction and --grazing-fraction leave no uniform buffer of " +
                                      std::to_string(o.buffers) + " (the trainer measures its train / held-out gap on those)");
-        for (int level = 0; level < o.levels; ++level) {
+        // `count` buffers of level `level` into one file, buffer k drawn as stream buffer
+        // firstStream + k of the given kind.
+        auto renderBuffers = [&](int level, int count, int firstStream, auto kindOf, const std::string& name) {
             const int n = o.resolution >> level;
-            Image image(n, o.buffers * n, kQueryChannels);
+            Image image(n, count * n, kQueryChannels);
             image.channelNames.assign(kQueryChannelNames.begin(), kQueryChannelNames.end());
             forEachRow(
-                o.buffers * n, o.threads,
+                count * n, o.threads,
                 [&](int row, RayCounter& counter) {
-                    const int k = row / n, r = row % n;
-                    const QueryKind kind = o.queryDirections.kindOf(k, o.buffers);
-                    const uint64_t samples = hashKey(o.seed, kQuerySamples, uint64_t(level), uint64_t(k));
+                    const int k = row / n, r = row % n, stream = firstStream + k;
+                    const QueryKind kind = kindOf(k);
+                    const uint64_t samples = hashKey(o.seed, kQuerySamples, uint64_t(level), uint64_t(stream));
                     for (int i = 0; i < n; ++i) {
-                        const Query q = datasetQuery(o.seed, level, k, i, r, n, o.maxDiskRadius, kind,
+                        const Query q = datasetQuery(o.seed, level, stream, i, r, n, o.maxDiskRadius, kind,
                                                        o.queryDirections.mirrorRoughness);
                         const glm::dvec3 m = estimateFootprint(scene, source, q.u, o.baseRadius / n, q.wo,
                                                                PatchLight::directional(q.wi), o.spp, o.bounces, o.sampler,
@@ -108,10 +111,21 @@ DatasetReport writeDataset(const DatasetOptions& o, const std::filesystem::path&
                     }
                 },
                 advance);
-            const std::string name = "queries/level" + std::to_string(level) + ".exr";
             writeImage(dir / name, image);
             if (o.fileWritten) o.fileWritten(dir / name);
-            index["queries"].push_back({{"file", name}, {"level", level}, {"resolution", n}});
+            return nlohmann::json{{"file", name}, {"level", level}, {"resolution", n}};
+        };
+        for (int level = 0; level < o.levels; ++level)
+            index["queries"].push_back(renderBuffers(
+                level, o.buffers, 0, [&](int k) { return o.queryDirections.kindOf(k, o.buffers); },
+                "queries/level" + std::to_string(level) + ".exr"));
+        if (o.heldOutBuffers > 0) {
+            index["held_out_buffers"] = o.heldOutBuffers;
+            index["held_out_queries"] = nlohmann::json::array();
+            for (int level = 0; level < o.levels; ++level)
+                index["held_out_queries"].push_back(renderBuffers(
+                    level, o.heldOutBuffers, kHeldOutBufferBase, [](int) { return QueryKind::Uniform; },
+                    "queries/held_out_level" + std::to_string(level) + ".exr"));
         }
     }
 

@@ -54,6 +54,7 @@ struct DatasetOptions {
                                     // keys its held-out images as an image dataset of this many
     int validation = 40;            // held-out pairs
     int buffers = 128;              // queries: K buffers per level
+    int heldOutBuffers = 40;        // queries: V uniform buffers per level that training never sees
     int levels = 8;                 // queries: L levels
     int spp = 16;
     int bounces = 1;
@@ -92,6 +93,10 @@ struct Query {
     glm::dvec2 u;
     glm::vec3 wi, wo;
 };
+// Held-out buffer v of a query dataset is drawn as buffer kHeldOutBufferBase + v (uniform), a
+// stream no training buffer reaches (K <= 65536), so its queries are independent of training's.
+inline constexpr int kHeldOutBufferBase = 1 << 24;
+
 // A buffer of `kind` (QueryDirections) draws the uniform query first and then changes it.
 Query datasetQuery(uint64_t seed, int level, int buffer, int i, int r, int n, double radius,
                    QueryKind kind = QueryKind::Uniform, double mirrorRoughness = QueryDirections{}.mirrorRoughness);

@@ -35,6 +35,9 @@ int main(int argc, char** argv) {
     datasetCommand->add_option("--kind", datasetKind, "images (one σ0 image per direction pair) or queries (per-sample directions, every level)")
         ->check(CLI::IsMember({"images", "queries"}));
     datasetCommand->add_option("--buffers", dataset.buffers, "queries: buffers K per level")->check(CLI::Range(1, 1 << 16));
+    datasetCommand->add_option("--held-out-buffers", dataset.heldOutBuffers,
+                               "queries: uniform buffers per level held out of training (the trainer's train / held-out gap)")
+        ->check(CLI::Range(0, 1 << 16));
     datasetCommand->add_option("--mirror-fraction", dataset.queryDirections.mirrorFraction,
                                "queries: fraction whose ωo reflects ωi about a GGX-drawn half vector (glossy sources)")
         ->check(CLI::Range(0.0, 1.0));

@@ -41,7 +41,7 @@ images() {  # NAME SOURCE [OPTION...]
 
 queries() {  # NAME SOURCE [OPTION...]
     run "$REF" dataset "sources/$2.json" --out "datasets/$1" --kind queries \
-        --resolution 256 --buffers "$buffers" --levels 8 --validation 40 --max-disk-radius 0.995 \
+        --resolution 256 --buffers "$buffers" --held-out-buffers 40 --levels 8 --validation 40 --max-disk-radius 0.995 \
         --spp "$SPP" --bounces 1 --seed 1 --threads "$THREADS" "${@:3}"
 }
 

@@ -111,7 +111,7 @@ PYEOF
   echo "== dataset: $DATASET exists with these settings, reused (delete it to render it again)"
 else
   if "$REF" dataset --help 2>&1 | grep -q -- '--kind'; then
-    KIND_ARGS=(--kind queries --buffers "$BUFFERS" --levels "$LEVELS" --validation "$VALIDATION")
+    KIND_ARGS=(--kind queries --buffers "$BUFFERS" --held-out-buffers "$VALIDATION" --levels "$LEVELS" --validation "$VALIDATION")
     [ "$MIRROR" = 0 ] || KIND_ARGS+=(--mirror-fraction "$MIRROR")
   else
     [ "$MIRROR" = 0 ] || fail "--mirror needs a query dataset, which this $REF cannot write"

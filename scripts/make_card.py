@@ -238,6 +238,14 @@ def main():
         if train_psnr:
             lines.append("| training PSNR | " + " | ".join(fmt(x) for x in train_psnr) +
                          f" | {fmt(float(np.mean(train_psnr)))} |")
+        held_out_queries = validation.get("held_out_queries", {}).get("psnr_db")
+        if held_out_queries:
+            lines.append("| held-out queries | " + " | ".join(fmt(x) for x in held_out_queries) +
+                         f" | {fmt(float(np.mean(held_out_queries)))} |")
+            if train_psnr:
+                gap = [t - q for t, q in zip(train_psnr, held_out_queries)]
+                lines.append("| train − held-out queries | " + " | ".join(fmt(x) for x in gap) +
+                             f" | {fmt(float(np.mean(gap)))} |")
         if log_rmse:
             lines.append("| log RMSE | " + " | ".join(fmt(x, 4) for x in log_rmse) +
                          f" | {fmt(float(np.mean(log_rmse)), 4)} |")

@@ -76,9 +76,9 @@ Dataset readDataset(const std::filesystem::path& folder) {
     const JsonField root(file.string(), raiseError<DatasetError>, doc);
     if (root.object()["format"].value() != "neumip-dataset") root.child("format").fail("must be \"neumip-dataset\"");
     const int version = root["version"].integer();
-    if (version != 1 && version != 2) root.child("version").fail(fmt::format("{} is not supported (1 or 2)", version));
+    if (version < 1 || version > 3) root.child("version").fail(fmt::format("{} is not supported (1, 2 or 3)", version));
     Dataset dataset;
-    const std::string kind = version == 2 ? root["kind"].string() : "images";
+    const std::string kind = version >= 2 ? root["kind"].string() : "images";
     if (kind == "queries") dataset.kind = DatasetKind::Queries;
     else if (kind != "images") root.child("kind").fail("must be \"images\" or \"queries\"");
     // The keys reference/dataset.cpp writes (a query dataset adds its levels and files).
@@ -89,7 +89,10 @@ Dataset readDataset(const std::filesystem::path& folder) {
         root.onlyKeys({"format", "version", "kind", "source", "name", "resolution", "base_radius", "spp", "bounces", "seed",
                        "sampler", "directions", "max_disk_radius", "mirror_fraction", "mirror_roughness", "mirror_buffers", "grazing_fraction", "grazing_buffers",
                        "height_scale", "pairs",
-                       "levels", "buffers", "queries"});
+                       "levels", "buffers", "queries", "held_out_buffers", "held_out_queries"});
+    if (version < 3)
+        for (const char* key : {"held_out_buffers", "held_out_queries"})
+            if (root.has(key)) root.child(key).fail("needs version 3 (held-out query buffers)");
     dataset.folder = std::filesystem::absolute(folder);
     dataset.name = root.has("name") ? root["name"].string() : folder.filename().string();
     dataset.source = root.has("source") ? root["source"].string() : "";
@@ -140,19 +143,30 @@ Dataset readDataset(const std::filesystem::path& folder) {
     const JsonField levels = root["levels"];
     if (!levels.value().is_number_integer() || levels.integer() < 1 || (dataset.resolution >> (levels.integer() - 1)) < 1)
         levels.fail(fmt::format("must be 1 .. {} for resolution {}", int(std::log2(dataset.resolution)) + 1, dataset.resolution));
-    const JsonField queries = root["queries"];
-    if (int(queries.size()) != levels.integer()) queries.fail("must list one file per level");
-    for (size_t s = 0; s < queries.size(); ++s) {
-        const JsonField entry = queries[s];
-        entry.onlyKeys({"file", "level", "resolution"});
-        QueryFile q;
-        q.file = dataset.folder / entry["file"].string();
-        if (entry["level"].value() != int(s)) entry.child("level").fail(fmt::format("must be {}", s));
-        q.level = int(s);
-        if (entry["resolution"].value() != (dataset.resolution >> s))
-            entry.child("resolution").fail(fmt::format("must be {} (resolution >> level)", dataset.resolution >> s));
-        q.resolution = dataset.resolution >> s;
-        dataset.queries.push_back(q);
+    auto readFiles = [&](const char* key) {
+        const JsonField files = root[key];
+        if (int(files.size()) != levels.integer()) files.fail("must list one file per level");
+        std::vector<QueryFile> out;
+        for (size_t s = 0; s < files.size(); ++s) {
+            const JsonField entry = files[s];
+            entry.onlyKeys({"file", "level", "resolution"});
+            QueryFile q;
+            q.file = dataset.folder / entry["file"].string();
+            if (entry["level"].value() != int(s)) entry.child("level").fail(fmt::format("must be {}", s));
+            q.level = int(s);
+            if (entry["resolution"].value() != (dataset.resolution >> s))
+                entry.child("resolution").fail(fmt::format("must be {} (resolution >> level)", dataset.resolution >> s));
+            q.resolution = dataset.resolution >> s;
+            out.push_back(q);
+        }
+        return out;
+    };
+    dataset.queries = readFiles("queries");
+    if (root.has("held_out_buffers") || root.has("held_out_queries")) {
+        const JsonField heldOut = root["held_out_buffers"];
+        if (!heldOut.value().is_number_integer() || heldOut.integer() < 1) heldOut.fail("must be a positive integer");
+        dataset.heldOutBuffers = heldOut.integer();
+        dataset.heldOutQueries = readFiles("held_out_queries");
     }
     return dataset;
 }
@@ -221,6 +235,11 @@ DatasetTargets buildTargets(const Dataset& dataset, int levels, int threads, con
         for (int s = 0; s < levels; ++s) targets.queries.perLevel.push_back(readQueries(dataset.queries[s], dataset.buffers));
         targets.queries.buffers = dataset.buffers;
         targets.queries.uniformBuffers = dataset.buffers - dataset.nonUniformBuffers;
+        if (dataset.heldOutBuffers > 0) {
+            for (int s = 0; s < levels; ++s)
+                targets.heldOutQueries.perLevel.push_back(readQueries(dataset.heldOutQueries[s], dataset.heldOutBuffers));
+            targets.heldOutQueries.buffers = targets.heldOutQueries.uniformBuffers = dataset.heldOutBuffers;
+        }
     }
     return targets;
 }

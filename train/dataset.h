@@ -49,6 +49,8 @@ struct Dataset {
     int buffers = 0;                   // queries kind: K buffers per level
     int nonUniformBuffers = 0;         // queries kind: the last ones, mirror- or grazing-sampled
     std::vector<QueryFile> queries;    // queries kind: one per level, level order
+    int heldOutBuffers = 0;                  // queries kind, version 3: V held-out buffers per level
+    std::vector<QueryFile> heldOutQueries;   // one per level when heldOutBuffers > 0
 };
 
 // Reads and checks dataset.json (not the images). Throws DatasetError naming the file and field.
@@ -84,7 +86,11 @@ struct LevelQueries {
 struct DatasetTargets {
     LevelTargets train, validation;  // queries kind: train is empty
     LevelQueries queries;            // queries kind only
+    // Queries drawn like the uniform training buffers that training never sees (a version-3
+    // query dataset's held-out buffers); empty otherwise.
+    LevelQueries heldOutQueries;
     bool hasQueries() const { return !queries.perLevel.empty(); }
+    bool hasHeldOutQueries() const { return !heldOutQueries.perLevel.empty(); }
 };
 
 // The periodic Gaussian blur used for the levels: imaging's periodicGaussianBlur, or an equal

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <fstream>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -123,7 +124,49 @@ int main(int argc, char** argv) {
     app.add_flag("--bench", bench, "print training samples/s on synthetic data and exit");
     app.add_option("--bench-steps", benchSteps, "timed steps per benchmark phase")->capture_default_str();
     app.add_flag("--bench-plain-malloc", benchPlainMalloc, "benchmark without keeping freed memory in the heap");
+    std::string evaluateFolder;
+    bool writeValidation = false;
+    app.add_option("--evaluate", evaluateFolder,
+                   "measure this material folder against DATASET (held-out pairs, training samples, held-out queries), "
+                   "print the table and exit; trains nothing");
+    app.add_flag("--write-validation", writeValidation,
+                 "with --evaluate: replace the material.json's training.validation with the measurement");
     CLI11_PARSE(app, argc, argv);
+    if (!evaluateFolder.empty()) {
+        if (dataset.empty()) {
+            std::fprintf(stderr, "neumip-train: --evaluate needs the DATASET to measure against\n");
+            return 2;
+        }
+        try {
+            const nlohmann::json v = evaluate(dataset, evaluateFolder, o.threads);
+            const auto pairs = v["psnr_db"].get<std::vector<double>>(), train = v["train_psnr_db"].get<std::vector<double>>();
+            const bool hasQueries = v.contains("held_out_queries");
+            std::printf("%s against %s (PSNR dB, linear)\nlevel  held-out pairs  training samples  %s\n", evaluateFolder.c_str(),
+                        dataset.c_str(), hasQueries ? "held-out queries  train - held-out queries" : "");
+            for (size_t s = 0; s < pairs.size(); ++s) {
+                std::printf("%5zu  %14.2f  %16.2f", s, pairs[s], train[s]);
+                if (hasQueries) {
+                    const double q = v["held_out_queries"]["psnr_db"][s].get<double>();
+                    std::printf("  %16.2f  %+26.2f", q, train[s] - q);
+                }
+                std::printf("\n");
+            }
+            if (writeValidation) {
+                // Only this block changes: the textures and the rest of the file stay byte for byte.
+                const std::filesystem::path file = std::filesystem::path(evaluateFolder) / "material.json";
+                nlohmann::json doc = nlohmann::json::parse(std::ifstream(file));
+                doc["training"]["validation"] = v;
+                const std::filesystem::path partial = file.string() + ".partial";
+                std::ofstream(partial) << doc.dump(1) << "\n";
+                std::filesystem::rename(partial, file);
+                std::printf("wrote %s: training.validation\n", file.c_str());
+            }
+            return 0;
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "neumip-train: %s\n", e.what());
+            return 1;
+        }
+    }
 
     o.model.offset = !noOffset;
     o.model.fusedMlp = !torchMlp;

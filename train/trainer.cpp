@@ -119,26 +119,59 @@ LevelErrors errorsOnPairs(NeuMipModel& model, const LevelTargets& v, int maxPair
     return errors;
 }
 
-// The error on training data measured like the held-out one: as many samples per level as
-// `pairs` held-out images have (the first ones of a query dataset's levels, or the first
-// `pairs` training images), so the train / held-out gap says how much the model overfits. A
-// query dataset's mirror- and grazing-sampled buffers are left out: they are not drawn like the
-// held-out pairs.
-LevelErrors errorsOnTrainingData(NeuMipModel& model, const DatasetTargets& targets, int pairs) {
-    if (!targets.hasQueries()) return errorsOnPairs(model, targets.train, pairs);
-    const int L = targets.queries.levels(), R = targets.validation.resolution;
-    LevelErrors errors(L);
+// The first min(uniform samples, maxPerLevel) queries of each level.
+LevelErrors errorsOnQueries(NeuMipModel& model, const LevelQueries& queries, int64_t maxPerLevel) {
+    LevelErrors errors(queries.levels());
     const int64_t chunk = 1 << 16;
-    for (int s = 0; s < L; ++s) {
-        const int64_t n = std::min(targets.queries.uniformCount(s), int64_t(pairs) * R * R);
+    for (int s = 0; s < queries.levels(); ++s) {
+        const int64_t n = std::min(queries.uniformCount(s), maxPerLevel);
         for (int64_t start = 0; start < n; start += chunk) {
             Batch batch(std::min(chunk, n - start));
             const BatchWriter out = batch.writer();
-            for (int64_t k = 0; k < batch.size(); ++k) out.setQuery(k, targets.queries.at(s, start + k), s);
+            for (int64_t k = 0; k < batch.size(); ++k) out.setQuery(k, queries.at(s, start + k), s);
             errors.add(model, batch);
         }
     }
     return errors;
+}
+
+// The error on training data measured like the held-out one: as many samples per level as
+// `pairs` held-out images have (the first ones of a query dataset's levels, or the first
+// `pairs` training images). A query dataset's mirror- and grazing-sampled buffers are left out:
+// they are not drawn like the held-out pairs.
+LevelErrors errorsOnTrainingData(NeuMipModel& model, const DatasetTargets& targets, int pairs) {
+    if (!targets.hasQueries()) return errorsOnPairs(model, targets.train, pairs);
+    const int R = targets.validation.resolution;
+    return errorsOnQueries(model, targets.queries, int64_t(pairs) * R * R);
+}
+
+// material.json's training.validation: the held-out pairs per level, the training samples
+// measured alike, and a version-3 query dataset's held-out buffers, drawn like the uniform
+// training buffers, so train - held_out_queries is the overfitting gap on one distribution.
+nlohmann::json validationOf(NeuMipModel& model, const DatasetTargets& targets) {
+    const int pairs = targets.validation.pairCount();
+    const LevelErrors heldOut = errorsOnPairs(model, targets.validation, pairs);
+    const LevelErrors onTraining = errorsOnTrainingData(model, targets, pairs);
+    nlohmann::json v = {{"pairs", pairs},
+                        {"measure", "PSNR in dB (peak 1, linear RGB) of the mean squared error over every pixel of "
+                                    "every held-out direction pair, per pyramid level, of the exported half-float file"},
+                        {"psnr_db", heldOut.psnr()},
+                        {"mse", heldOut.mse()},
+                        {"log_rmse", heldOut.logRmse()},
+                        {"log_rmse_measure", "RMS of log(1 + M) - log(1 + target) over the same pixels"},
+                        {"train_psnr_db", onTraining.psnr()},
+                        {"train_measure", "the same PSNR on as many training samples per level (the first ones)"}};
+    if (targets.hasHeldOutQueries()) {
+        const int R = targets.validation.resolution;
+        const LevelErrors queries = errorsOnQueries(model, targets.heldOutQueries, int64_t(pairs) * R * R);
+        v["held_out_queries"] = {{"buffers", targets.heldOutQueries.buffers},
+                                 {"psnr_db", queries.psnr()},
+                                 {"log_rmse", queries.logRmse()},
+                                 {"measure", "the same PSNR on as many held-out queries per level (the first ones), drawn "
+                                             "like the uniform training buffers; train_psnr_db minus this is the "
+                                             "train / held-out gap"}};
+    }
+    return v;
 }
 
 double mean(const std::vector<double>& x) {
@@ -470,9 +503,8 @@ TrainResult train(const TrainOptions& optionsIn) {
     Material shipped = loadMaterial(o.out);
     NeuMipModel check(o.model, o.seed, o.initStddev);
     check.loadFrom(shipped);
-    const LevelErrors heldOut = errorsOnPairs(check, targets.validation, targets.validation.pairCount());
-    const LevelErrors onTraining = errorsOnTrainingData(check, targets, targets.validation.pairCount());
-    result.finalPsnr = heldOut.psnr();
+    const nlohmann::json validation = validationOf(check, targets);
+    result.finalPsnr = validation["psnr_db"].get<std::vector<double>>();
     result.trainingSeconds = trainingSeconds;
 
     nlohmann::json t;
@@ -524,20 +556,46 @@ TrainResult train(const TrainOptions& optionsIn) {
                            {"offset_frozen_at_step", frozenAtStep}};
     t["training_seconds"] = std::round(trainingSeconds * 10) / 10;
     t["stopped"] = stopReasonName(result.stop);
-    t["validation"] = {{"pairs", targets.validation.pairCount()},
-                       {"measure", "PSNR in dB (peak 1, linear RGB) of the mean squared error over every pixel of "
-                                   "every held-out direction pair, per pyramid level, of the exported half-float file"},
-                       {"psnr_db", result.finalPsnr},
-                       {"mse", heldOut.mse()},
-                       {"log_rmse", heldOut.logRmse()},
-                       {"log_rmse_measure", "RMS of log(1 + M) - log(1 + target) over the same pixels"},
-                       {"train_psnr_db", onTraining.psnr()},
-                       {"train_measure", "the same PSNR on as many training samples per level (the first ones)"}};
+    t["validation"] = validation;
     t["dataset_kind"] = targets.hasQueries() ? "queries" : "images";
     shipped.training = t;
     shipped.description = o.description;
     saveMaterial(shipped, o.out, true);
     return result;
+}
+
+ModelOptions modelOptionsOf(const Material& m) {
+    ModelOptions o;
+    o.resolution = m.pyramid.resolution;
+    o.levels = m.pyramid.levelCount();
+    o.channels = m.pyramid.channels;
+    o.hidden = m.decoder.layers.front().outputs;
+    o.layers = int(m.decoder.layers.size());
+    o.decoderLayout = m.decoderLayout;
+    o.offset = m.offset.has_value();
+    if (m.offset) {
+        o.offsetChannels = m.offset->texture.channels;
+        o.offsetLevels = m.offset->texture.levelCount();
+        o.offsetHidden = m.offset->network.layers.front().outputs;
+        o.offsetLayers = int(m.offset->network.layers.size());
+    }
+    return o;  // min_cos, steps and the march: NeuMipModel::loadFrom takes them from the file
+}
+
+nlohmann::json evaluate(const std::filesystem::path& datasetFolder, const std::filesystem::path& materialFolder,
+                        int threads) {
+    setThreads(threads);
+    const Dataset dataset = readDataset(datasetFolder);
+    const Material material = loadMaterial(materialFolder);
+    if (material.pyramid.resolution != dataset.resolution || std::abs(material.baseRadius - dataset.baseRadius) > 1e-6f)
+        throw DatasetError(fmt::format("{}: resolution {} and sigma0 {} differ from the material's ({} and {})",
+                                       (dataset.folder / "dataset.json").string(), dataset.resolution, dataset.baseRadius,
+                                       material.pyramid.resolution, material.baseRadius));
+    NeuMipModel model(modelOptionsOf(material));
+    model.loadFrom(material);
+    const DatasetTargets targets =
+        buildTargets(dataset, material.pyramid.levelCount(), std::max(1, threads), circulantPeriodicBlur);
+    return validationOf(model, targets);
 }
 
 }  // namespace neumip::train

@@ -1,7 +1,12 @@
 #pragma once
 // One training run: dataset -> fitted NeuMIP material (docs/training.md).
+#include <filesystem>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "material/material.h"
 
 #include "train/options.h"
 
@@ -27,6 +32,13 @@ TrainResult train(const TrainOptions& options);
 // exponentially to --blur-end at --curriculum-fraction, then held; 0 when it never blurs
 // (--blur-start 0 or --curriculum-fraction 0). T_off is frozen with its value at the end.
 double blurSigmaAt(const TrainOptions& o, double f);
+
+// The architecture of a material file's networks and textures, as model options.
+ModelOptions modelOptionsOf(const Material& material);
+
+// Measures a material file against a dataset as a training run's export does: the
+// training.validation block of material.json (held-out pairs, training samples, held-out queries).
+nlohmann::json evaluate(const std::filesystem::path& dataset, const std::filesystem::path& material, int threads);
 
 // Ask a running train() to checkpoint and return (what Ctrl-C does).
 void requestStop();

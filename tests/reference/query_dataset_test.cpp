@@ -26,6 +26,7 @@ DatasetOptions flatQueries(const std::filesystem::path& dir) {
     o.resolution = 16;
     o.levels = 3;
     o.buffers = 2;
+    o.heldOutBuffers = 2;
     o.validation = 2;
     o.spp = 1;
     o.bounces = 1;
@@ -42,7 +43,7 @@ TEST(QueryDataset, LayoutChannelsAndValues) {
     EXPECT_FALSE(std::filesystem::exists(dir / "q.partial"));
     const nlohmann::json index = nlohmann::json::parse(std::ifstream(dir / "q/dataset.json"));
     EXPECT_EQ(index["format"], "neumip-dataset");
-    EXPECT_EQ(index["version"], 2);
+    EXPECT_EQ(index["version"], 3);
     EXPECT_EQ(index["kind"], "queries");
     EXPECT_EQ(index["levels"], 3);
     EXPECT_EQ(index["buffers"], 2);
@@ -230,6 +231,53 @@ TEST(QueryDataset, MirrorMixtureIsRecorded) {
         const size_t half = mixed.pixels.size() / 2;
         EXPECT_TRUE(std::equal(mixed.pixels.begin(), mixed.pixels.begin() + half, uniform.pixels.begin())) << file;
         EXPECT_FALSE(std::equal(mixed.pixels.begin() + half, mixed.pixels.end(), uniform.pixels.begin() + half)) << file;
+    }
+}
+
+// Held-out buffers (version 3): per level a file of V buffers, drawn like the uniform training
+// buffers from streams no training buffer uses, so they are new queries; the training buffers
+// are those of a dataset without them, bit for bit.
+TEST(QueryDataset, HeldOutBuffersAreNewUniformQueries) {
+    const auto dir = testing::temporaryFolder("query_dataset_held_out");
+    DatasetOptions o = flatQueries(dir);
+    o.heldOutBuffers = 3;
+    makeDataset(o);
+    DatasetOptions none = flatQueries(dir);
+    none.heldOutBuffers = 0;
+    none.out = dir / "none";
+    makeDataset(none);
+    const nlohmann::json index = nlohmann::json::parse(std::ifstream(dir / "q/dataset.json"));
+    const nlohmann::json noneIndex = nlohmann::json::parse(std::ifstream(dir / "none/dataset.json"));
+    EXPECT_EQ(index["held_out_buffers"], 3);
+    EXPECT_FALSE(noneIndex.contains("held_out_buffers"));
+    EXPECT_FALSE(noneIndex.contains("held_out_queries"));
+    ASSERT_EQ(index["held_out_queries"].size(), 3u);
+    const float radius = float(kDefaultMaxDiskRadius) + 1e-6f;
+    for (int s = 0; s < 3; ++s) {
+        const int n = 16 >> s;
+        const auto& entry = index["held_out_queries"][s];
+        EXPECT_EQ(entry["file"], "queries/held_out_level" + std::to_string(s) + ".exr");
+        EXPECT_EQ(entry["level"], s);
+        EXPECT_EQ(entry["resolution"], n);
+        const std::string trainFile = "queries/level" + std::to_string(s) + ".exr";
+        const Image train = readImage(dir / "q" / trainFile), heldOut = readImage(dir / "q" / entry["file"].get<std::string>());
+        EXPECT_EQ(train.pixels, readImage(dir / "none" / trainFile).pixels) << trainFile;
+        ASSERT_EQ(heldOut.width, n);
+        ASSERT_EQ(heldOut.height, 3 * n);
+        ASSERT_EQ(heldOut.channels, 11);
+        for (int row = 0; row < 3 * n; ++row)
+            for (int i = 0; i < n; ++i) {
+                const glm::vec3 wi(heldOut.at(i, row, 2), heldOut.at(i, row, 3), heldOut.at(i, row, 4));
+                const glm::vec3 wo(heldOut.at(i, row, 5), heldOut.at(i, row, 6), heldOut.at(i, row, 7));
+                for (const glm::vec3& w : {wi, wo}) {
+                    EXPECT_NEAR(glm::length(w), 1.0f, 1e-6f);
+                    EXPECT_GT(w.z, 0.0f);
+                    EXPECT_LE(glm::length(glm::vec2(w)), radius);
+                }
+                for (int c = 8; c < 11; ++c) EXPECT_NEAR(heldOut.at(i, row, c), wi.z, 1e-6f);
+                // No held-out query repeats the training query of the same buffer and pixel.
+                if (row < 2 * n) EXPECT_NE(heldOut.at(i, row, 2), train.at(i, row, 2));
+            }
     }
 }
 

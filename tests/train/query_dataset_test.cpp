@@ -176,5 +176,108 @@ TEST(QueryDataset, ShortRunLearnsTheMaterial) {
     }
 }
 
+// Held-out buffers (version 3): read and checked like the training files, kept apart from them.
+fs::path tinyHeldOutDataset(const std::string& name) {
+    test::SyntheticQueryOptions o;
+    o.resolution = 8;
+    o.levels = 3;
+    o.buffers = 2;
+    o.heldOutBuffers = 2;
+    o.validationPairs = 1;
+    return test::writeSyntheticQueryDataset(scratch(name), o);
+}
+
+TEST(QueryDataset, HeldOutQueriesAreThePixelsOfTheirFiles) {
+    const fs::path dir = tinyHeldOutDataset("held_out");
+    const Dataset d = readDataset(dir);
+    EXPECT_EQ(d.heldOutBuffers, 2);
+    ASSERT_EQ(d.heldOutQueries.size(), 3u);
+    const DatasetTargets t = buildTargets(d, 3, 1);
+    ASSERT_TRUE(t.hasHeldOutQueries());
+    for (int s = 0; s < 3; ++s) {
+        const Image file = readImage(dir / fmt::format("queries/held_out_level{}.exr", s));
+        const int N = 8 >> s;
+        ASSERT_EQ(t.heldOutQueries.count(s), int64_t(N) * N * 2) << "level " << s;
+        EXPECT_EQ(t.heldOutQueries.uniformCount(s), t.heldOutQueries.count(s));
+        EXPECT_EQ(t.queries.count(s), int64_t(N) * N * 2) << "the training queries stay as they were";
+        for (int64_t k = 0; k < t.heldOutQueries.count(s); ++k)
+            for (int c = 0; c < kQueryValues; ++c)
+                ASSERT_EQ(t.heldOutQueries.at(s, k)[c], file.pixels[size_t(k) * kQueryValues + c]) << "level " << s;
+    }
+}
+
+TEST(QueryDataset, BadHeldOutQueriesAreRefused) {
+    const fs::path dir = tinyHeldOutDataset("held_out_bad");
+    const fs::path file = dir / "queries/held_out_level2.exr";
+    const Image good = readImage(file);
+    editQueryPixel(file, 9, std::nanf(""));
+    expectRefused(dir, "channel 9 is NaN", file);
+    writeImage(file, good);
+    fs::resize_file(file, fs::file_size(file) / 2);
+    expectRefused(dir, "cannot read the query file", file);
+    writeImage(file, good);
+    nlohmann::json doc;
+    std::ifstream(dir / "dataset.json") >> doc;
+    const nlohmann::json v3 = doc;
+    doc["version"] = 2;
+    std::ofstream(dir / "dataset.json") << doc.dump();
+    expectRefused(dir, "field \"held_out_buffers\": needs version 3", dir / "dataset.json");
+    doc = v3;
+    doc["held_out_queries"].erase(1);
+    std::ofstream(dir / "dataset.json") << doc.dump();
+    expectRefused(dir, "field \"held_out_queries\": must list one file per level", dir / "dataset.json");
+}
+
+// A short run on a query dataset with held-out buffers records their PSNR beside the training
+// samples' (the train / held-out gap on one distribution), and --evaluate measures the exported
+// file to the same numbers.
+TEST(QueryDataset, HeldOutQueriesMeasureTheGapAndEvaluateAgrees) {
+    const fs::path dir = scratch("held_out_run");
+    test::SyntheticQueryOptions q;
+    q.heldOutBuffers = 4;
+    TrainOptions o;
+    o.dataset = test::writeSyntheticQueryDataset(dir / "dataset", q);
+    o.out = dir / "synthetic.neumip";
+    o.model.levels = 3;
+    o.model.offsetLevels = 3;
+    o.iterations = 300;
+    o.batch = 4096;
+    o.quiet = true;
+    o.validationSamplesPerLevel = 2048;
+    ASSERT_EQ(train(o).stop, StopReason::Completed);
+    nlohmann::json doc;
+    std::ifstream(o.out / "material.json") >> doc;
+    const nlohmann::json& v = doc["training"]["validation"];
+    ASSERT_TRUE(v.contains("held_out_queries"));
+    EXPECT_EQ(v["held_out_queries"]["buffers"], 4);
+    const auto heldOut = v["held_out_queries"]["psnr_db"].get<std::vector<double>>();
+    const auto train = v["train_psnr_db"].get<std::vector<double>>();
+    ASSERT_EQ(heldOut.size(), 3u);
+    // 8 buffers of 32² at level 0 are about one query per latent value, so the model fits its
+    // training queries better than new ones (2-3 dB here): the held-out queries must show that
+    // gap, and still be learned.
+    for (int s = 0; s < 3; ++s) {
+        std::printf("level %d: train %.2f dB, held-out queries %.2f dB\n", s, train[s], heldOut[s]);
+        EXPECT_GT(heldOut[s], 24.0) << "level " << s;
+        EXPECT_GT(train[s], heldOut[s]) << "level " << s;
+    }
+    const nlohmann::json again = evaluate(o.dataset, o.out, 1);
+    for (const char* key : {"psnr_db", "train_psnr_db"})
+        for (int s = 0; s < 3; ++s) EXPECT_DOUBLE_EQ(again[key][s].get<double>(), v[key][s].get<double>()) << key;
+    for (int s = 0; s < 3; ++s)
+        EXPECT_DOUBLE_EQ(again["held_out_queries"]["psnr_db"][s].get<double>(), heldOut[s]);
+    // Control: held-out files that are the training files measure exactly the training PSNR.
+    nlohmann::json index;
+    std::ifstream(o.dataset / "dataset.json") >> index;
+    index["held_out_buffers"] = q.buffers;
+    for (int s = 0; s < 3; ++s) fs::copy_file(o.dataset / fmt::format("queries/level{}.exr", s),
+                                              o.dataset / fmt::format("queries/held_out_level{}.exr", s),
+                                              fs::copy_options::overwrite_existing);
+    std::ofstream(o.dataset / "dataset.json") << index.dump();
+    const nlohmann::json same = evaluate(o.dataset, o.out, 1);
+    for (int s = 0; s < 3; ++s)
+        EXPECT_DOUBLE_EQ(same["held_out_queries"]["psnr_db"][s].get<double>(), train[s]) << "level " << s;
+}
+
 }  // namespace
 }  // namespace neumip::train

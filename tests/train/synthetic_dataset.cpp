@@ -84,39 +84,49 @@ std::filesystem::path writeSyntheticQueryDataset(const std::filesystem::path& fo
     std::ifstream(folder / "dataset.json") >> doc;
 
     std::filesystem::create_directories(folder / "queries");
+    // One file per level of `buffers` buffers, each query from `rng`.
+    auto writeLevels = [&](const std::string& prefix, int buffers, std::mt19937& rng) {
+        nlohmann::json files = nlohmann::json::array();
+        std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+        for (int s = 0; s < o.levels; ++s) {
+            const int N = o.resolution >> s;
+            // Extra blur beyond σ0 in level-0 texels, as the trainer blurs held-out images.
+            const double sigma0 = o.baseRadius, sigma = sigma0 * std::ldexp(1.0, s);
+            const float extra = float(std::sqrt(sigma * sigma - sigma0 * sigma0) / o.resolution);  // periods
+            Image file(N, N * buffers, kQueryChannels);
+            file.channelNames.assign(kQueryChannelNames.begin(), kQueryChannelNames.end());
+            for (int y = 0; y < N * buffers; ++y)
+                for (int i = 0; i < N; ++i) {
+                    const int r = y % N;
+                    const glm::vec2 uv((i + unit(rng)) / N, 1.0f - (r + unit(rng)) / N);
+                    const glm::vec3 wi = diskDirection(rng), wo = diskDirection(rng);
+                    glm::vec3 m(0.0f);
+                    float total = 0.0f;
+                    const int taps = s == 0 ? 0 : 4;  // 9x9 taps over ±3 standard deviations
+                    for (int a = -taps; a <= taps; ++a)
+                        for (int b = -taps; b <= taps; ++b) {
+                            const float da = 0.75f * a, db = 0.75f * b, w = std::exp(-0.5f * (da * da + db * db));
+                            m += w * syntheticRadiance(uv + extra * glm::vec2(da, db), wi, wo);
+                            total += w;
+                        }
+                    m /= total;
+                    const float v[11] = {uv.x, uv.y, wi.x, wi.y, wi.z, wo.x, wo.y, wo.z, m.x, m.y, m.z};
+                    for (int c = 0; c < 11; ++c) file.at(i, y, c) = v[c];
+                }
+            const std::string name = fmt::format("queries/{}{}.exr", prefix, s);
+            writeImage(folder / name, file);
+            files.push_back({{"file", name}, {"level", s}, {"resolution", N}});
+        }
+        return files;
+    };
     std::mt19937 rng(o.seed + 2000);
-    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
-    nlohmann::json queries = nlohmann::json::array();
-    for (int s = 0; s < o.levels; ++s) {
-        const int N = o.resolution >> s;
-        // Extra blur beyond σ0 in level-0 texels, as the trainer blurs held-out images.
-        const double sigma0 = o.baseRadius, sigma = sigma0 * std::ldexp(1.0, s);
-        const float extra = float(std::sqrt(sigma * sigma - sigma0 * sigma0) / o.resolution);  // periods
-        Image file(N, N * o.buffers, kQueryChannels);
-        file.channelNames.assign(kQueryChannelNames.begin(), kQueryChannelNames.end());
-        for (int y = 0; y < N * o.buffers; ++y)
-            for (int i = 0; i < N; ++i) {
-                const int r = y % N;
-                const glm::vec2 uv((i + unit(rng)) / N, 1.0f - (r + unit(rng)) / N);
-                const glm::vec3 wi = diskDirection(rng), wo = diskDirection(rng);
-                glm::vec3 m(0.0f);
-                float total = 0.0f;
-                const int taps = s == 0 ? 0 : 4;  // 9x9 taps over ±3 standard deviations
-                for (int a = -taps; a <= taps; ++a)
-                    for (int b = -taps; b <= taps; ++b) {
-                        const float da = 0.75f * a, db = 0.75f * b, w = std::exp(-0.5f * (da * da + db * db));
-                        m += w * syntheticRadiance(uv + extra * glm::vec2(da, db), wi, wo);
-                        total += w;
-                    }
-                m /= total;
-                const float v[11] = {uv.x, uv.y, wi.x, wi.y, wi.z, wo.x, wo.y, wo.z, m.x, m.y, m.z};
-                for (int c = 0; c < 11; ++c) file.at(i, y, c) = v[c];
-            }
-        const std::string name = fmt::format("queries/level{}.exr", s);
-        writeImage(folder / name, file);
-        queries.push_back({{"file", name}, {"level", s}, {"resolution", N}});
+    const nlohmann::json queries = writeLevels("level", o.buffers, rng);
+    if (o.heldOutBuffers > 0) {
+        std::mt19937 heldOutRng(o.seed + 3000);
+        doc["held_out_queries"] = writeLevels("held_out_level", o.heldOutBuffers, heldOutRng);
+        doc["held_out_buffers"] = o.heldOutBuffers;
     }
-    doc["version"] = 2;
+    doc["version"] = o.heldOutBuffers > 0 ? 3 : 2;
     doc["kind"] = "queries";
     doc["levels"] = o.levels;
     doc["buffers"] = o.buffers;

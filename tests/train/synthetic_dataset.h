@@ -15,6 +15,7 @@ struct SyntheticDatasetOptions {
     int resolution = 32;
     int trainPairs = 48;
     int validationPairs = 8;
+    int heldOutBuffers = 0;     // > 0: a version-3 dataset with that many held-out buffers per level
     float baseRadius = 0.5f;
     uint32_t seed = 7;
 };
@@ -32,6 +33,7 @@ struct SyntheticQueryOptions {
     int levels = 3;
     int buffers = 8;            // K per level
     int validationPairs = 8;
+    int heldOutBuffers = 0;     // > 0: a version-3 dataset with that many held-out buffers per level
     float baseRadius = 0.5f;
     uint32_t seed = 7;
 };
