@@ -56,8 +56,9 @@ nlohmann::json commonIndex(const DatasetOptions& o, const MaterialSource& source
     return index;
 }
 
-// Renders the dataset into `dir`.
-DatasetReport writeDataset(const DatasetOptions& o, const std::filesystem::path& dir) {
+// Renders the dataset into `dir`. With `existing` (the index of a query dataset made with these
+// options), only its held-out buffers, and an index that is `existing` with them added.
+DatasetReport writeDataset(const DatasetOptions& o, const std::filesystem::path& dir, const nlohmann::json* existing) {
     const bool queries = o.kind == DatasetKind::Queries;
     if (queries && (o.levels < 1 || (o.resolution >> (o.levels - 1)) < 1))
         throw std::runtime_error("--levels " + std::to_string(o.levels) + ": resolution " + std::to_string(o.resolution) +
@@ -71,14 +72,27 @@ DatasetReport writeDataset(const DatasetOptions& o, const std::filesystem::path&
     std::filesystem::create_directories(dir / "images");
 
     nlohmann::json index = commonIndex(o, source);
-    uint64_t work = uint64_t(directions.size() - firstImage) * o.resolution;
+    uint64_t work = existing ? 0 : uint64_t(directions.size() - firstImage) * o.resolution;
     if (queries) {
         index["levels"] = o.levels;
         index["buffers"] = o.buffers;
         index["queries"] = nlohmann::json::array();
-        for (int s = 0; s < o.levels; ++s) work += uint64_t(o.buffers + o.heldOutBuffers) * (o.resolution >> s);
+        for (int s = 0; s < o.levels; ++s) work += uint64_t((existing ? 0 : o.buffers) + o.heldOutBuffers) * (o.resolution >> s);
     }
     index["pairs"] = nlohmann::json::array();
+    if (existing) {
+        // Held-out buffers fit a dataset only if it was rendered with the same settings.
+        for (const auto& [key, value] : index.items()) {
+            if (key == "version" || key == "queries" || key == "pairs") continue;
+            if (!existing->contains(key) || (*existing)[key] != value)
+                throw std::runtime_error((o.out / "dataset.json").string() + ": \"" + key + "\" is " +
+                                         (existing->contains(key) ? (*existing)[key].dump() : "missing") +
+                                         ", this command gives " + value.dump() +
+                                         "; held-out buffers are added only to a dataset made with the same settings");
+        }
+        index["queries"] = (*existing)["queries"];
+        index["pairs"] = (*existing)["pairs"];
+    }
     Progress progress("dataset " + source.name, work, o.progress);
     auto advance = [&](uint64_t rays) { progress.advance(1, rays); };
 
@@ -115,7 +129,7 @@ DatasetReport writeDataset(const DatasetOptions& o, const std::filesystem::path&
             if (o.fileWritten) o.fileWritten(dir / name);
             return nlohmann::json{{"file", name}, {"level", level}, {"resolution", n}};
         };
-        for (int level = 0; level < o.levels; ++level)
+        for (int level = 0; level < o.levels && !existing; ++level)
             index["queries"].push_back(renderBuffers(
                 level, o.buffers, 0, [&](int k) { return o.queryDirections.kindOf(k, o.buffers); },
                 "queries/level" + std::to_string(level) + ".exr"));
@@ -129,7 +143,7 @@ DatasetReport writeDataset(const DatasetOptions& o, const std::filesystem::path&
         }
     }
 
-    for (size_t k = size_t(firstImage); k < directions.size(); ++k) {
+    for (size_t k = size_t(firstImage); k < directions.size() && !existing; ++k) {
         const DirectionPair& p = directions[k];
         FootprintSettings s;
         s.resolution = o.resolution;
@@ -154,6 +168,43 @@ DatasetReport writeDataset(const DatasetOptions& o, const std::filesystem::path&
     out << index.dump(2) << "\n";
     if (!out) throw std::runtime_error((dir / "dataset.json").string() + ": cannot write");
     return {progress.seconds(), progress.rays()};
+}
+
+// The held-out buffers of an existing query dataset: rendered beside it in `target`.held_out.partial,
+// then moved in, dataset.json last, so a failed run leaves the dataset as it was.
+DatasetReport addHeldOutBuffers(const DatasetOptions& o, const std::filesystem::path& target) {
+    namespace fs = std::filesystem;
+    const fs::path file = target / "dataset.json";
+    if (o.kind != DatasetKind::Queries || o.heldOutBuffers < 1)
+        throw std::runtime_error("--add-held-out: needs --kind queries and --held-out-buffers >= 1");
+    std::ifstream in(file);
+    if (!in) throw std::runtime_error(file.string() + ": cannot read (--add-held-out adds to an existing query dataset)");
+    nlohmann::json existing;
+    try {
+        in >> existing;
+    } catch (const std::exception& e) {
+        throw std::runtime_error(file.string() + ": not valid JSON (" + e.what() + ")");
+    }
+    if (existing.contains("held_out_buffers"))
+        throw std::runtime_error(file.string() + ": \"held_out_buffers\" is already there (" +
+                                 existing["held_out_buffers"].dump() + ")");
+    const fs::path partial = target.string() + ".held_out.partial";
+    fs::remove_all(partial);
+    DatasetReport report;
+    try {
+        report = writeDataset(o, partial, &existing);
+    } catch (...) {
+        std::error_code ignored;
+        fs::remove_all(partial, ignored);
+        throw;
+    }
+    for (int level = 0; level < o.levels; ++level) {
+        const std::string name = "queries/held_out_level" + std::to_string(level) + ".exr";
+        fs::rename(partial / name, target / name);
+    }
+    fs::rename(partial / "dataset.json", file);
+    fs::remove_all(partial);
+    return report;
 }
 
 }  // namespace
@@ -223,11 +274,12 @@ Query datasetQuery(uint64_t seed, int level, int buffer, int i, int r, int n, do
 DatasetReport makeDataset(const DatasetOptions& o) {
     namespace fs = std::filesystem;
     const fs::path target = o.out.has_filename() ? o.out : o.out.parent_path();  // "dir/" names dir
+    if (o.heldOutOnly) return addHeldOutBuffers(o, target);
     const fs::path partial = target.string() + ".partial";
     fs::remove_all(partial);
     DatasetReport report;
     try {
-        report = writeDataset(o, partial);
+        report = writeDataset(o, partial, nullptr);
     } catch (...) {
         std::error_code ignored;
         fs::remove_all(partial, ignored);

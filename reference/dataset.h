@@ -55,6 +55,9 @@ struct DatasetOptions {
     int validation = 40;            // held-out pairs
     int buffers = 128;              // queries: K buffers per level
     int heldOutBuffers = 40;        // queries: V uniform buffers per level that training never sees
+    // queries: add the held-out buffers to the dataset already at `out` (made with these
+    // options, checked against its dataset.json) instead of rendering a dataset.
+    bool heldOutOnly = false;
     int levels = 8;                 // queries: L levels
     int spp = 16;
     int bounces = 1;

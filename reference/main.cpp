@@ -38,6 +38,8 @@ int main(int argc, char** argv) {
     datasetCommand->add_option("--held-out-buffers", dataset.heldOutBuffers,
                                "queries: uniform buffers per level held out of training (the trainer's train / held-out gap)")
         ->check(CLI::Range(0, 1 << 16));
+    datasetCommand->add_flag("--add-held-out", dataset.heldOutOnly,
+                             "queries: add the held-out buffers to the dataset at --out, made by this same command without them");
     datasetCommand->add_option("--mirror-fraction", dataset.queryDirections.mirrorFraction,
                                "queries: fraction whose ωo reflects ωi about a GGX-drawn half vector (glossy sources)")
         ->check(CLI::Range(0.0, 1.0));

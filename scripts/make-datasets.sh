@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Makes the training datasets of the shipped materials (docs/reference.md, "Datasets"), into the
 # git-ignored datasets/ folder, one seeded command per dataset (each printed before it runs):
-#   datasets/NAME_q  query dataset: 128 buffers per level, 8 levels at 256² >> s, 40 held-out pairs
+#   datasets/NAME_q  query dataset: 128 buffers per level, 8 levels at 256² >> s, 40 held-out pairs,
+#                    40 held-out buffers per level (drawn like the uniform buffers, never trained on)
 #   datasets/NAME_qm query dataset as NAME_q, half of its ωo mirror-sampled about GGX half vectors of
 #                    roughness 0.2 (glossy sources: their highlights get many samples per texel)
 #   datasets/NAME_qg query dataset as NAME_q, half of its buffers drawing ωi and ωo uniformly in solid
@@ -17,9 +18,12 @@
 #   scripts/make-datasets.sh                      # all sixteen: the five the shipped materials train on, then cliff_q cliff ...
 #   scripts/make-datasets.sh wool cliff_q         # only these (NAME: image, NAME_q: query dataset)
 #   scripts/make-datasets.sh wool_twisted_wide    # the older wool_twisted image dataset, radius 0.99
+#   ADD_HELD_OUT=1 scripts/make-datasets.sh cliff_q_k256   # only add the held-out buffers to a query
+#                                                 # dataset made before they existed (about 1/7 of its time)
 #
 # Environment: BUILD (default build-ref) holds bin neumip-reference; THREADS (default 2);
-# SPP (default 12). The data (dataset.json, image pixels) is the same bit for bit for any THREADS.
+# SPP (default 12); ADD_HELD_OUT (1: the above). The data (dataset.json, image pixels) is the same
+# bit for bit for any THREADS.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${BUILD:-build-ref}
@@ -34,6 +38,7 @@ run() {  # prints the command, then runs it
 }
 
 images() {  # NAME SOURCE [OPTION...]
+    [ -z "${ADD_HELD_OUT:-}" ] || { echo "make-datasets: $1 is an image dataset; ADD_HELD_OUT is for query datasets" >&2; exit 1; }
     run "$REF" dataset "sources/$2.json" --out "datasets/$1" --kind images \
         --resolution 256 --pairs 200 --validation 40 --max-disk-radius 0.995 \
         --spp "$SPP" --bounces 1 --seed 1 --threads "$THREADS" "${@:3}"
@@ -42,7 +47,7 @@ images() {  # NAME SOURCE [OPTION...]
 queries() {  # NAME SOURCE [OPTION...]
     run "$REF" dataset "sources/$2.json" --out "datasets/$1" --kind queries \
         --resolution 256 --buffers "$buffers" --held-out-buffers 40 --levels 8 --validation 40 --max-disk-radius 0.995 \
-        --spp "$SPP" --bounces 1 --seed 1 --threads "$THREADS" "${@:3}"
+        --spp "$SPP" --bounces 1 --seed 1 --threads "$THREADS" ${ADD_HELD_OUT:+--add-held-out} "${@:3}"
 }
 
 names=("$@")

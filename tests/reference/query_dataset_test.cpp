@@ -281,5 +281,59 @@ TEST(QueryDataset, HeldOutBuffersAreNewUniformQueries) {
     }
 }
 
+// --add-held-out: a dataset made without held-out buffers, then given them, equals the dataset
+// made with them; a dataset of other settings is refused, naming the field, and left as it was.
+TEST(QueryDataset, HeldOutBuffersAddedLaterEqualThoseRenderedWithTheDataset) {
+    const auto dir = testing::temporaryFolder("query_dataset_add_held_out");
+    DatasetOptions with = flatQueries(dir);
+    with.heldOutBuffers = 3;
+    with.out = dir / "with";
+    makeDataset(with);
+    DatasetOptions without = flatQueries(dir);
+    without.heldOutBuffers = 0;
+    without.out = dir / "later";
+    makeDataset(without);
+    const std::string before = [&] {
+        std::ifstream in(dir / "later/dataset.json");
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    }();
+
+    DatasetOptions otherSpp = with;
+    otherSpp.out = dir / "later";
+    otherSpp.heldOutOnly = true;
+    otherSpp.spp = 2;
+    try {
+        makeDataset(otherSpp);
+        ADD_FAILURE() << "a dataset of another spp was given held-out buffers";
+    } catch (const std::exception& e) {
+        EXPECT_NE(std::string(e.what()).find("\"spp\" is 1, this command gives 2"), std::string::npos) << e.what();
+    }
+    {
+        std::ifstream in(dir / "later/dataset.json");
+        EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), before);
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir / "later/queries/held_out_level0.exr"));
+    EXPECT_FALSE(std::filesystem::exists(dir / "later.held_out.partial"));
+
+    DatasetOptions add = with;
+    add.out = dir / "later";
+    add.heldOutOnly = true;
+    makeDataset(add);
+    EXPECT_EQ(nlohmann::json::parse(std::ifstream(dir / "later/dataset.json")),
+              nlohmann::json::parse(std::ifstream(dir / "with/dataset.json")));
+    for (int s = 0; s < 3; ++s)
+        for (const std::string name : {"queries/held_out_level", "queries/level"}) {
+            const std::string file = name + std::to_string(s) + ".exr";
+            EXPECT_EQ(readImage(dir / "later" / file).pixels, readImage(dir / "with" / file).pixels) << file;
+        }
+    EXPECT_FALSE(std::filesystem::exists(dir / "later.held_out.partial"));
+    try {
+        makeDataset(add);
+        ADD_FAILURE() << "held-out buffers were added twice";
+    } catch (const std::exception& e) {
+        EXPECT_NE(std::string(e.what()).find("\"held_out_buffers\" is already there"), std::string::npos) << e.what();
+    }
+}
+
 }  // namespace
 }  // namespace neumip::reference
