@@ -7,6 +7,7 @@ named materials side by side, one process each. Then the held-out PSNR per level
 file is printed against the shipped one. The shipped files are not touched.
 
   scripts/ab-shipped.py SUFFIX --set "--light-read 0.25 0.5 1" [--set ...] NAME [NAME ...]
+  scripts/ab-shipped.py SUFFIX --dataset datasets/specular_qm_k1024 specular   # another dataset
   scripts/ab-shipped.py SUFFIX --set "--min-cos 0.3" --dry-run wool cliff   # print the commands
   scripts/ab-shipped.py SUFFIX --compare NAME ...                           # the table only
   scripts/ab-shipped.py SUFFIX --ship NAME ...     # adopt: the new files become materials/NAME.neumip
@@ -41,7 +42,7 @@ def set_flag(args, flag, values):
     return args + [flag] + values
 
 
-def command_for(name, suffix, changes):
+def command_for(name, suffix, changes, dataset=None):
     material = ROOT / "materials" / f"{name}.neumip"
     recorded = json.loads((material / "material.json").read_text())["training"]["command"]
     args = shlex.split(recorded)
@@ -51,6 +52,10 @@ def command_for(name, suffix, changes):
         if flag not in args:
             sys.exit(f"ab-shipped: {material}/material.json: training.command has no {flag}")
         args = set_flag(args, flag, values)
+    if dataset:
+        if len(args) < 2 or is_flag(args[1]):
+            sys.exit(f"ab-shipped: {material}/material.json: training.command names no dataset after the trainer")
+        args[1] = dataset
     for change in changes:
         words = shlex.split(change)
         if not words or not is_flag(words[0]):
@@ -88,12 +93,15 @@ def ship(name, suffix):
 def compare(name, suffix):
     def validation(folder):
         training = json.loads((folder / "material.json").read_text())["training"]
-        return training["validation"]["psnr_db"], training["iterations"]
-    new, new_steps = validation(ROOT / OUT / f"{name}_{suffix}.neumip")
-    old, old_steps = validation(ROOT / "materials" / f"{name}.neumip")
+        v = training["validation"]
+        queries = v.get("held_out_queries", {}).get("psnr_db")
+        gap = f"{v['train_psnr_db'][0] - queries[0]:+.2f}" if queries else "–"
+        return v["psnr_db"], training["iterations"], gap
+    new, new_steps, new_gap = validation(ROOT / OUT / f"{name}_{suffix}.neumip")
+    old, old_steps, old_gap = validation(ROOT / "materials" / f"{name}.neumip")
     per_level = " ".join(f"{a - b:+.2f}" for a, b in zip(new, old))
     print(f"| {name} | {suffix} | {new[0]:.2f} / {old[0]:.2f} | {sum(new) / len(new):.2f} / {sum(old) / len(old):.2f} "
-          f"| {new_steps} / {old_steps} | {per_level} |")
+          f"| {new_steps} / {old_steps} | {per_level} | {new_gap} / {old_gap} |")
 
 
 def main():
@@ -101,6 +109,7 @@ def main():
     parser.add_argument("suffix", help="names the new files: NAME_SUFFIX")
     parser.add_argument("names", nargs="+", help="shipped materials (materials/NAME.neumip)")
     parser.add_argument("--set", action="append", default=[], metavar='"FLAG VALUE..."', help="the change")
+    parser.add_argument("--dataset", help="train on this dataset instead of the recorded one")
     parser.add_argument("--dry-run", action="store_true", help="print the commands, run nothing")
     parser.add_argument("--compare", action="store_true", help="print the table of finished runs only")
     parser.add_argument("--ship", action="store_true", help="make the finished runs' files the shipped ones")
@@ -110,9 +119,9 @@ def main():
             ship(name, a.suffix)
         return
     if not a.compare:
-        if not a.set:
-            sys.exit("ab-shipped: nothing to change (give --set)")
-        commands = [command_for(name, a.suffix, a.set) for name in a.names]
+        if not a.set and not a.dataset:
+            sys.exit("ab-shipped: nothing to change (give --set or --dataset)")
+        commands = [command_for(name, a.suffix, a.set, a.dataset) for name in a.names]
         for c in commands:
             print(shlex.join(c))
         if a.dry_run:
@@ -125,8 +134,9 @@ def main():
         failed = [name for name, run in zip(a.names, runs) if run.wait() != 0]
         if failed:
             sys.exit(f"ab-shipped: training failed for {', '.join(failed)} (see {OUT}/NAME_{a.suffix}.log)")
-    print("| material | change | held-out L0 new / shipped (dB) | mean | steps | per level new − shipped (L0..) |")
-    print("|---|---|---|---|---|---|")
+    print("| material | change | held-out L0 new / shipped (dB) | mean | steps | per level new − shipped (L0..) "
+          "| L0 train − held-out queries new / shipped |")
+    print("|---|---|---|---|---|---|---|")
     for name in a.names:
         compare(name, a.suffix)
 

@@ -70,10 +70,11 @@ LIGHT3="--light-read 0.25 0.5 1"
 # The offset march over a surface depth of up to D periods, about each height field's depth
 # (docs/training.md, "The offset march"); it replaces the fixed-point steps. Against the shipped
 # files with steps, held-out level 0: cliff +2.83 dB, specular +1.57, cobbles +5.38; wool lost
-# (-0.09 dB at level 0, its plane views -0.67) and keeps its two steps.
-march() { echo "--march 8 $1 --min-cos 0.15"; }
-declare -A EXTRA=([cliff]="$RECIPE $LIGHT $(march 0.18)" [specular]="$RECIPE $BAKE $(march 0.05)" [wool]="$RECIPE --offset-steps 2 $LIGHT"
-                  [wool_twisted]="$RECIPE $BAKE $LIGHT" [wool_twisted_nooffset]="$RECIPE --no-offset $BAKE" [cobbles]="$RECIPE $LIGHT3 $(march 0.06)")
+# (-0.09 dB at level 0, its plane views -0.67) and keeps its two steps. Sixteen samples in place
+# of eight: held-out level 0 cobbles +1.09 dB, cliff +0.75 ("Sixteen march samples").
+march() { echo "--march $1 $2 --min-cos 0.15"; }  # N samples, depth D
+declare -A EXTRA=([cliff]="$RECIPE $LIGHT $(march 16 0.18)" [specular]="$RECIPE $BAKE $(march 8 0.05)" [wool]="$RECIPE --offset-steps 2 $LIGHT"
+                  [wool_twisted]="$RECIPE $BAKE $LIGHT" [wool_twisted_nooffset]="$RECIPE --no-offset $BAKE" [cobbles]="$RECIPE $LIGHT3 $(march 16 0.06)")
 # cliff, wool_twisted, its twin and cobbles have a 48-wide decoder (the offset network stays 16
 # wide; docs/training.md, "Decoder width 48" and "Shipped materials"): in the A/B cliff and
 # wool_twisted gained 0.43 / 0.46 dB at level 0, and the retrains beat the 32-wide files on the
