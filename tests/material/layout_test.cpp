@@ -150,9 +150,13 @@ TEST(MaterialLayout, Version6RoundTripsTheMarch) {
     const fs::path shipped = fs::path(NEUMIP_SOURCE_DIR) / "materials";
     EXPECT_EQ(readJson(shipped / "wool.neumip/material.json")["version"], 4);
     EXPECT_FALSE(loadMaterial(shipped / "wool.neumip").offset->march);
-    const Material cliff = loadMaterial(shipped / "cliff.neumip");
-    ASSERT_TRUE(cliff.offset->march);
-    EXPECT_EQ(cliff.offset->march->samples, 8);
+    for (const char* name : {"cliff.neumip", "specular.neumip"}) {
+        const Material marched = loadMaterial(shipped / name);
+        const json file = readJson(shipped / name / "material.json")["offset"]["march"];
+        ASSERT_TRUE(marched.offset->march) << name;
+        EXPECT_EQ(marched.offset->march->samples, file["samples"].get<int>()) << name;
+        EXPECT_EQ(marched.offset->march->depth, file["depth"].get<float>()) << name;
+    }
 }
 
 TEST(MaterialLayout, RefusesAMarchThatDoesNotFit) {
