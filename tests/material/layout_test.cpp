@@ -143,14 +143,14 @@ TEST(MaterialLayout, Version6RoundTripsTheMarch) {
     EXPECT_EQ(m.offset->march->samples, 12);
     EXPECT_EQ(m.offset->march->depth, 0.25f);
     // Without a march nothing is written; a shipped version-4 file has none, the shipped height
-    // fields (version 6) march.
+    // fields and wool_twisted (version 6) march.
     const fs::path none = scratch("v6-none");
     saveMaterial(makeTestMaterial({.resolution = 16, .levels = 3}), none, false);
     EXPECT_FALSE(readJson(none / "material.json")["offset"].contains("march"));
     const fs::path shipped = fs::path(NEUMIP_SOURCE_DIR) / "materials";
     EXPECT_EQ(readJson(shipped / "wool.neumip/material.json")["version"], 4);
     EXPECT_FALSE(loadMaterial(shipped / "wool.neumip").offset->march);
-    for (const char* name : {"cliff.neumip", "specular.neumip"}) {
+    for (const char* name : {"cliff.neumip", "specular.neumip", "wool_twisted.neumip"}) {
         const Material marched = loadMaterial(shipped / name);
         const json file = readJson(shipped / name / "material.json")["offset"]["march"];
         ASSERT_TRUE(marched.offset->march) << name;
