@@ -72,11 +72,12 @@ LIGHT3="--light-read 0.25 0.5 1"
 # files with steps, held-out level 0: cliff +2.83 dB, specular +1.57, cobbles +5.38; wool lost
 # (-0.09 dB at level 0, its plane views -0.67) and keeps its two steps. Sixteen samples in place
 # of eight: held-out level 0 cobbles +1.09 dB, cliff +0.75 ("Sixteen march samples"). wool_twisted
-# marches 24 samples over 0.5 of its 0.77 periods ("24 march samples on the weaves"): held-out
-# level 0 +2.33 dB, plane views +1.36, twin MSE ratio 1.66 -> 2.01; wool lost there too.
+# marches 32 samples over 0.5 of its 0.77 periods ("More march samples on the weaves"): held-out
+# level 0 +2.67 dB over one fixed-point step, plane views +1.61, twin MSE ratio 1.66 -> 2.40;
+# wool lost with 24 (plane -1.03 dB), cobbles with 24 (level 0 -6.7 dB).
 march() { echo "--march $1 $2 --min-cos 0.15"; }  # N samples, depth D
 declare -A EXTRA=([cliff]="$RECIPE $LIGHT $(march 16 0.18)" [specular]="$RECIPE $BAKE $(march 8 0.05)" [wool]="$RECIPE --offset-steps 2 $LIGHT"
-                  [wool_twisted]="$RECIPE $BAKE $LIGHT $(march 24 0.5)" [wool_twisted_nooffset]="$RECIPE --no-offset $BAKE" [cobbles]="$RECIPE $LIGHT3 $(march 16 0.06)")
+                  [wool_twisted]="$RECIPE $BAKE $LIGHT $(march 32 0.5)" [wool_twisted_nooffset]="$RECIPE --no-offset $BAKE" [cobbles]="$RECIPE $LIGHT3 $(march 16 0.06)")
 # cliff, wool_twisted, its twin and cobbles have a 48-wide decoder (the offset network stays 16
 # wide; docs/training.md, "Decoder width 48" and "Shipped materials"): in the A/B cliff and
 # wool_twisted gained 0.43 / 0.46 dB at level 0, and the retrains beat the 32-wide files on the
