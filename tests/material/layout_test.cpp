@@ -150,7 +150,7 @@ TEST(MaterialLayout, Version6RoundTripsTheMarch) {
     const fs::path shipped = fs::path(NEUMIP_SOURCE_DIR) / "materials";
     EXPECT_EQ(readJson(shipped / "wool.neumip/material.json")["version"], 4);
     EXPECT_FALSE(loadMaterial(shipped / "wool.neumip").offset->march);
-    for (const char* name : {"cliff.neumip", "specular.neumip", "wool_twisted.neumip"}) {
+    for (const char* name : {"cliff.neumip", "cobbles.neumip", "specular.neumip", "wool_twisted.neumip"}) {
         const Material marched = loadMaterial(shipped / name);
         const json file = readJson(shipped / name / "material.json")["offset"]["march"];
         ASSERT_TRUE(marched.offset->march) << name;
